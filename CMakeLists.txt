@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.18)
+project(driftlab VERSION 0.1.0 LANGUAGES CXX)
+
+option(DRIFTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DRIFTLAB_BUILD_BENCH "Build the Google Benchmark binary" ON)
+option(DRIFTLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+if(NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
+endif()
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Ceres REQUIRED)
+
+set(DRIFTLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-deprecated-copy)
+if(DRIFTLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- core library: Eigen and yaml-cpp only -------------------------------------------------
+file(GLOB DRIFTLAB_CORE_SOURCES CONFIGURE_DEPENDS
+  src/core/*.cpp src/ins/*.cpp src/io/*.cpp src/sim/*.cpp src/estimators/*.cpp src/harness/*.cpp)
+add_library(driftlab_core ${DRIFTLAB_CORE_SOURCES})
+add_library(driftlab::core ALIAS driftlab_core)
+target_include_directories(driftlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(driftlab_core PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp)
+target_compile_options(driftlab_core PRIVATE ${DRIFTLAB_WARNINGS})
+
+# --- solvers: the only target that links Ceres ----------------------------------------------
+file(GLOB DRIFTLAB_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp)
+if(DRIFTLAB_SOLVER_SOURCES)
+  add_library(driftlab_solvers ${DRIFTLAB_SOLVER_SOURCES})
+  add_library(driftlab::solvers ALIAS driftlab_solvers)
+  target_include_directories(driftlab_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/solvers/include)
+  target_link_libraries(driftlab_solvers PUBLIC driftlab::core Ceres::ceres)
+  target_compile_options(driftlab_solvers PRIVATE ${DRIFTLAB_WARNINGS})
+endif()
+
+# --- CLI ------------------------------------------------------------------------------------
+file(GLOB DRIFTLAB_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(driftlab ${DRIFTLAB_CLI_SOURCES})
+target_link_libraries(driftlab PRIVATE driftlab::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(TARGET driftlab_solvers)
+  target_link_libraries(driftlab PRIVATE driftlab::solvers)
+  target_compile_definitions(driftlab PRIVATE DRIFTLAB_HAVE_SOLVERS=1)
+endif()
+target_compile_options(driftlab PRIVATE ${DRIFTLAB_WARNINGS})
+
+if(DRIFTLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DRIFTLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,60 @@
+// One flight as every estimator sees it: IMU increments in body RFU, GNSS at its time of
+// validity, optional truth, the initial state and the options of each job.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "driftlab/estimators/compensation_options.h"
+#include "driftlab/estimators/kalman_options.h"
+#include "driftlab/estimators/smoother_options.h"
+#include "driftlab/ins/nav_state.h"
+#include "driftlab/ins/strapdown.h"
+
+namespace driftlab {
+
+struct GnssSample {
+  TimeNs t_ns = 0;      ///< time of validity = logging time - latency
+  TimeNs t_log_ns = 0;  ///< logging time as in the file
+  double lat_rad = 0.0, lon_rad = 0.0, h_m = 0.0;
+  Vec3 v_n = Vec3::Zero();  ///< ENU, m/s
+  double sigma_v_mps = 0.05;
+  double sigma_pos_m = 1.0;
+};
+
+/// How the free-inertial runs treat the vertical channel and what they write.
+struct InsOptions {
+  VerticalMode vertical = VerticalMode::kDamped;
+  double vertical_time_constant_s = 10.0;
+  double nav_rate_hz = 10.0;  ///< rate of nav.csv rows
+  bool Validate(std::string* why) const;
+};
+
+/// A reference series logged by the vehicle itself (e.g. the onboard EKF's gyro bias):
+/// not truth, shown beside the estimates.
+struct OnboardGyroBias {
+  std::vector<TimeNs> t_ns;
+  std::vector<Vec3> bias_b;  ///< rad/s, body RFU, the value to subtract from the gyros
+  std::string label;
+};
+
+struct Flight {
+  std::string name;
+  std::string config_path;
+  std::vector<ImuSample> imu;         ///< strictly after initial.t_ns, strictly increasing
+  std::vector<GnssSample> gnss;       ///< sorted by time of validity, inside the IMU span
+  std::vector<NavState> truth;        ///< optional
+  std::optional<Vec3> truth_drift_b;  ///< rad/s
+  NavState initial;
+  double gnss_latency_s = 0.0;
+  InsOptions ins;
+  KalmanOptions kalman;
+  CompensationOptions compensation;
+  SmootherOptions smoother;
+  std::optional<OnboardGyroBias> onboard_gyro_bias;
+
+  double DurationS() const { return imu.empty() ? 0.0 : DtSeconds(initial.t_ns, imu.back().t_ns); }
+};
+
+}  // namespace driftlab

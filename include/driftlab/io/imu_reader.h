@@ -1,0 +1,41 @@
+// IMU log readers. Canonical imu.csv (increments, or the rates variant detected by its header)
+// and the bundled datasets' formats; all end as ImuSample increments in body RFU.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "driftlab/core/rotation.h"
+#include "driftlab/ins/nav_state.h"
+
+namespace driftlab::io {
+
+struct ImuReadOptions {
+  /// increments | rates (canonical; either is detected by its header) | inertialnav_x8 | umn_thor
+  std::string format = "increments";
+  /// rfu | frd: the axes of the file's columns. Empty: the format's own (rfu for canonical).
+  std::string axes;
+  /// Rotation from the file's (sensor) axes to body RFU applied after `axes` (identity default).
+  Mat3 C_b_s = Mat3::Identity();
+  double max_gap_s = 1.0;  ///< a longer step between samples is an error
+};
+
+inline const char* kImuIncrementsHeader =
+    "t_s,dtheta_x_rad,dtheta_y_rad,dtheta_z_rad,dvel_x_mps,dvel_y_mps,dvel_z_mps";
+inline const char* kImuRatesHeader = "t_s,w_x_radps,w_y_radps,w_z_radps,f_x_mps2,f_y_mps2,f_z_mps2";
+
+/// Rotation taking vectors in the named axes to body RFU.
+Mat3 AxesToRfu(const std::string& axes);
+
+struct ImuLog {
+  TimeNs t_start_ns = 0;           ///< the first row's time: it only opens the first interval
+  std::vector<ImuSample> samples;  ///< increments over (previous t, t], from the second row on
+};
+
+/// Read and validate. Throws InputError "file:line: ..." on the first bad row.
+ImuLog ReadImu(const std::string& path, const ImuReadOptions& options);
+
+/// Write canonical increments (the exact header above).
+void WriteImuIncrements(const std::string& path, const std::vector<ImuSample>& imu);
+
+}  // namespace driftlab::io

@@ -1,0 +1,12 @@
+// The driftlab CLI: one function per subcommand registers its options on the app.
+// The CLI is thin: parse, load, call the library, write.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace driftlab::cli {
+
+void AddSimulateCommand(CLI::App& app);
+void AddInsCommand(CLI::App& app);
+
+}  // namespace driftlab::cli

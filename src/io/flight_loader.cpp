@@ -1,0 +1,194 @@
+#include "driftlab/io/flight_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "driftlab/core/units.h"
+#include "driftlab/io/gnss_reader.h"
+#include "driftlab/io/imu_reader.h"
+#include "driftlab/io/input_error.h"
+#include "driftlab/io/nav_io.h"
+#include "driftlab/io/strict_yaml.h"
+
+namespace driftlab {
+
+bool InsOptions::Validate(std::string* why) const {
+  if (!(vertical_time_constant_s > 0.0))
+    return *why = "ins.vertical_time_constant_s must be > 0", false;
+  if (!(nav_rate_hz > 0.0)) return *why = "ins.nav_rate_hz must be > 0", false;
+  return true;
+}
+
+namespace io {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Resolve(const std::string& yaml_path, const std::string& file) {
+  fs::path p(file);
+  if (p.is_absolute()) return p.string();
+  return (fs::path(yaml_path).parent_path() / p).lexically_normal().string();
+}
+
+void CheckFile(YamlMap& m, const std::string& key, const std::string& path) {
+  if (!fs::exists(path)) m.Error(key, "file '" + path + "' does not exist");
+}
+
+}  // namespace
+
+Flight LoadFlight(const std::string& yaml_path) {
+  const YAML::Node root = LoadYamlFile(yaml_path);
+  auto errors = std::make_shared<YamlErrors>(yaml_path);
+  YamlMap top(root, "", errors);
+
+  Flight f;
+  f.config_path = yaml_path;
+  f.name = fs::path(yaml_path).stem().string();
+  top.Get("name", &f.name);
+
+  // --- imu ---
+  YamlMap imu = top.Child("imu");
+  std::string imu_file;
+  ImuReadOptions imu_opt;
+  imu.Require("file", &imu_file);
+  imu.GetEnum("format", {"increments", "rates", "inertialnav_x8", "umn_thor"}, &imu_opt.format);
+  imu.GetEnum("axes", {"rfu", "frd", "flu"}, &imu_opt.axes);
+  imu.Get("max_gap_s", &imu_opt.max_gap_s);
+  if (!top.Has("imu")) top.Error("imu", "missing required section");
+  imu.CheckUnknown();
+
+  // --- gnss ---
+  YamlMap gnss = top.Child("gnss");
+  std::string gnss_file;
+  GnssReadOptions gnss_opt;
+  gnss.Require("file", &gnss_file);
+  gnss.GetEnum("format", {"canonical", "inertialnav_x8", "umn_thor"}, &gnss_opt.format);
+  gnss.Get("latency_s", &gnss_opt.latency_s);
+  gnss.Get("sigma_v_mps", &gnss_opt.sigma_v_mps);
+  gnss.Get("sigma_pos_m", &gnss_opt.sigma_pos_m);
+  if (!top.Has("gnss")) top.Error("gnss", "missing required section");
+  if (std::abs(gnss_opt.latency_s) > 10.0) gnss.Error("latency_s", "expected |latency_s| <= 10 s");
+  if (!(gnss_opt.sigma_v_mps > 0.0)) gnss.Error("sigma_v_mps", "expected > 0");
+  if (!(gnss_opt.sigma_pos_m > 0.0)) gnss.Error("sigma_pos_m", "expected > 0");
+  gnss.CheckUnknown();
+
+  // --- truth (optional) ---
+  std::string truth_file;
+  if (top.Has("truth")) {
+    YamlMap truth = top.Child("truth");
+    truth.Get("file", &truth_file);
+    Vec3 drift_deg_per_h;
+    if (truth.Get("drift_deg_per_h", &drift_deg_per_h))
+      f.truth_drift_b = drift_deg_per_h * units::kDegPerHourToRadPerSec;
+    truth.CheckUnknown();
+  } else {
+    top.Child("truth");
+  }
+
+  // --- initial ---
+  YamlMap init = top.Child("initial");
+  double t0_s = 0.0, lat_deg = 0.0, lon_deg = 0.0, h_m = 0.0;
+  Vec3 v_enu = Vec3::Zero();
+  EulerAngles att_deg;
+  init.Require("t_s", &t0_s);
+  init.Require("lat_deg", &lat_deg);
+  init.Require("lon_deg", &lon_deg);
+  init.Require("h_m", &h_m);
+  init.Require("v_enu_mps", &v_enu);
+  init.Require("roll_deg", &att_deg.roll_rad);
+  init.Require("pitch_deg", &att_deg.pitch_rad);
+  init.Require("heading_deg", &att_deg.heading_rad);
+  if (!top.Has("initial")) top.Error("initial", "missing required section");
+  if (std::abs(lat_deg) > 89.0) init.Error("lat_deg", "expected |lat_deg| <= 89");
+  if (std::abs(att_deg.pitch_rad) >= 90.0) init.Error("pitch_deg", "expected |pitch_deg| < 90");
+  init.CheckUnknown();
+  double end_t_s = std::numeric_limits<double>::infinity();
+  top.Get("end_t_s", &end_t_s);
+
+  // --- ins ---
+  YamlMap ins = top.Child("ins");
+  std::string vertical = "damped";
+  ins.GetEnum("vertical", {"damped", "free"}, &vertical);
+  f.ins.vertical = vertical == "free" ? VerticalMode::kFree : VerticalMode::kDamped;
+  ins.Get("vertical_time_constant_s", &f.ins.vertical_time_constant_s);
+  ins.Get("nav_rate_hz", &f.ins.nav_rate_hz);
+  ins.CheckUnknown();
+  std::string why;
+  if (!f.ins.Validate(&why)) ins.Error("", why);
+
+  // --- estimators ---
+  {
+    YamlMap k = top.Child("kalman");
+    LoadKalmanOptions(k, &f.kalman);
+    if (!f.kalman.Validate(&why)) k.Error("", why);
+    YamlMap c = top.Child("compensation");
+    LoadCompensationOptions(c, &f.compensation);
+    if (!f.compensation.Validate(&why)) c.Error("", why);
+    YamlMap s = top.Child("smoother");
+    LoadSmootherOptions(s, &f.smoother);
+    if (!f.smoother.Validate(&why)) s.Error("", why);
+  }
+  top.CheckUnknown();
+
+  // Files exist?
+  if (!imu_file.empty()) {
+    imu_file = Resolve(yaml_path, imu_file);
+    CheckFile(imu, "file", imu_file);
+  }
+  if (!gnss_file.empty()) {
+    gnss_file = Resolve(yaml_path, gnss_file);
+    CheckFile(gnss, "file", gnss_file);
+  }
+  if (!truth_file.empty()) {
+    truth_file = Resolve(yaml_path, truth_file);
+    if (!fs::exists(truth_file)) top.Error("truth", "file '" + truth_file + "' does not exist");
+  }
+  errors->ThrowIfAny();
+
+  // --- data ---
+  f.gnss_latency_s = gnss_opt.latency_s;
+  ImuLog log = ReadImu(imu_file, imu_opt);
+  std::vector<GnssSample> gnss_all = ReadGnss(gnss_file, gnss_opt);
+  if (!truth_file.empty()) f.truth = ReadNav(truth_file);
+
+  // Snap the start to the last IMU stamp at or before initial.t_s.
+  const TimeNs t0_req = SecondsToNs(t0_s);
+  const TimeNs tol = 1000;  // 1 us
+  TimeNs t0 = log.t_start_ns;
+  if (t0_req + tol < log.t_start_ns) {
+    throw InputError(yaml_path, "initial.t_s = " + std::to_string(t0_s) +
+                                    " s is before the IMU log starts (" +
+                                    std::to_string(NsToSeconds(log.t_start_ns)) + " s)");
+  }
+  auto first_after = std::upper_bound(log.samples.begin(), log.samples.end(), t0_req + tol,
+                                      [](TimeNs t, const ImuSample& s) { return t < s.t_ns; });
+  if (first_after != log.samples.begin()) t0 = std::prev(first_after)->t_ns;
+  const TimeNs t_end = std::isfinite(end_t_s) ? SecondsToNs(end_t_s) : log.samples.back().t_ns;
+  for (auto it = first_after; it != log.samples.end() && it->t_ns <= t_end; ++it)
+    f.imu.push_back(*it);
+  if (f.imu.size() < 2)
+    throw InputError(yaml_path, "no IMU samples between initial.t_s and end_t_s");
+
+  for (const GnssSample& g : gnss_all)
+    if (g.t_ns > t0 && g.t_ns <= f.imu.back().t_ns) f.gnss.push_back(g);
+  if (f.gnss.empty()) {
+    throw InputError(gnss_file, "GNSS has no overlap with the IMU time span [" +
+                                    std::to_string(NsToSeconds(t0)) + ", " +
+                                    std::to_string(NsToSeconds(f.imu.back().t_ns)) +
+                                    "] s (after latency " + std::to_string(gnss_opt.latency_s) +
+                                    " s)");
+  }
+  std::stable_sort(f.gnss.begin(), f.gnss.end(),
+                   [](const GnssSample& a, const GnssSample& b) { return a.t_ns < b.t_ns; });
+
+  EulerAngles att;
+  att.roll_rad = units::DegToRad(att_deg.roll_rad);
+  att.pitch_rad = units::DegToRad(att_deg.pitch_rad);
+  att.heading_rad = units::DegToRad(att_deg.heading_rad);
+  f.initial = MakeNavState(t0, units::DegToRad(lat_deg), units::DegToRad(lon_deg), h_m, v_enu, att);
+  return f;
+}
+
+}  // namespace io
+}  // namespace driftlab

@@ -1,0 +1,141 @@
+#include "driftlab/sim/simulator.h"
+
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include "driftlab/core/earth.h"
+#include "driftlab/core/units.h"
+#include "driftlab/io/gnss_reader.h"
+#include "driftlab/io/imu_reader.h"
+#include "driftlab/io/nav_io.h"
+#include "driftlab/io/text_writer.h"
+
+namespace driftlab::sim {
+
+SimOutput Simulate(const Scenario& sc, const SimulateOptions& opt) {
+  const TimeNs imu_dt_ns = SecondsToNs(1.0 / sc.imu.rate_hz);
+  const TimeNs gnss_dt_ns = SecondsToNs(1.0 / sc.gnss.rate_hz);
+  if (gnss_dt_ns % imu_dt_ns != 0)
+    throw std::invalid_argument("the GNSS period must be a whole number of IMU periods");
+  const int gnss_every = static_cast<int>(gnss_dt_ns / imu_dt_ns);
+  const TimeNs truth_dt_ns = SecondsToNs(1.0 / sc.truth_rate_hz);
+  if (!opt.truth_at_imu_rate && truth_dt_ns % imu_dt_ns != 0)
+    throw std::invalid_argument("the truth period must be a whole number of IMU periods");
+  const int truth_every = opt.truth_at_imu_rate ? 1 : static_cast<int>(truth_dt_ns / imu_dt_ns);
+  // GNSS needs the truth at its epochs: generate at the gcd of both decimations.
+  int keep = std::gcd(truth_every, gnss_every);
+
+  TrajectoryOutput traj = GenerateTrajectory(sc.profile, sc.imu.rate_hz, keep);
+
+  SimOutput out;
+  out.name = sc.name;
+  out.initial = traj.truth.front().nav;
+  out.gnss_latency_s = sc.gnss.latency_s;
+  out.gnss_sigma_v_mps = sc.gnss.sigma_v_mps;
+  out.drift_b = sc.imu.gyro_drift_deg_per_h * units::kDegPerHourToRadPerSec;
+
+  std::mt19937_64 rng(opt.seed);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const double dt = NsToSeconds(imu_dt_ns);
+
+  // IMU errors.
+  out.imu = std::move(traj.imu);
+  if (!opt.perfect_sensors) {
+    const double arw = sc.imu.arw_deg_per_sqrt_h * units::kDegPerSqrtHourToRadPerSqrtSec;
+    const double vrw = sc.imu.vrw_mps_per_sqrt_h * units::kMpsPerSqrtHourToMpsPerSqrtSec;
+    const double bi = sc.imu.gyro_bias_instability_deg_per_h * units::kDegPerHourToRadPerSec;
+    const double phi = std::exp(-dt / sc.imu.gyro_bias_tau_s);
+    const double bi_drive = bi * std::sqrt(1.0 - phi * phi);
+    Vec3 gm = Vec3::Zero();
+    if (bi > 0.0) gm = bi * Vec3(n01(rng), n01(rng), n01(rng));
+    const Vec3 sg = Vec3::Ones() + sc.imu.gyro_scale_factor_ppm * 1e-6;
+    const Vec3 sa = Vec3::Ones() + sc.imu.accel_scale_factor_ppm * 1e-6;
+    for (ImuSample& s : out.imu) {
+      const Vec3 ng(n01(rng), n01(rng), n01(rng));
+      const Vec3 na(n01(rng), n01(rng), n01(rng));
+      s.dtheta_b = sg.cwiseProduct(s.dtheta_b) + (out.drift_b + gm) * dt + arw * std::sqrt(dt) * ng;
+      s.dvel_b = sa.cwiseProduct(s.dvel_b) + sc.imu.accel_bias_mps2 * dt + vrw * std::sqrt(dt) * na;
+      if (bi > 0.0) gm = phi * gm + bi_drive * Vec3(n01(rng), n01(rng), n01(rng));
+    }
+  }
+
+  // Truth and GNSS at their epochs.
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const int truth_stride = truth_every / keep;
+  const int gnss_stride = gnss_every / keep;
+  for (size_t i = 0; i < traj.truth.size(); ++i) {
+    const NavState& tr = traj.truth[i].nav;
+    if (i % truth_stride == 0) out.truth.push_back(tr);
+    if (i == 0 || i % gnss_stride != 0) continue;
+    const double t_s = NsToSeconds(tr.t_ns);
+    bool in_outage = false;
+    for (const Outage& o : sc.gnss.outages)
+      if (t_s >= o.start_s && t_s < o.start_s + o.duration_s) in_outage = true;
+    // Draw the noise even in outages so that outages do not change the other epochs' noise.
+    const Vec3 nv(n01(rng), n01(rng), n01(rng));
+    const Vec3 np(n01(rng), n01(rng), n01(rng));
+    const bool outlier = u01(rng) < sc.gnss.outlier_fraction;
+    const double dir = 2.0 * units::kPi * u01(rng);
+    if (in_outage) continue;
+    GnssSample g;
+    g.t_ns = tr.t_ns;
+    g.t_log_ns = tr.t_ns + SecondsToNs(sc.gnss.latency_s);
+    g.v_n = tr.v_n + sc.gnss.sigma_v_mps * nv;
+    if (outlier) g.v_n += sc.gnss.outlier_mps * Vec3(std::sin(dir), std::cos(dir), 0.0);
+    const earth::Radii R = earth::RadiiAt(tr.lat_rad);
+    g.lat_rad = tr.lat_rad + sc.gnss.sigma_pos_m * np.y() / (R.R_M + tr.h_m);
+    g.lon_rad =
+        tr.lon_rad + sc.gnss.sigma_pos_m * np.x() / ((R.R_N + tr.h_m) * std::cos(tr.lat_rad));
+    g.h_m = tr.h_m + sc.gnss.sigma_pos_m * np.z();
+    g.sigma_v_mps = sc.gnss.sigma_v_mps;
+    g.sigma_pos_m = sc.gnss.sigma_pos_m;
+    out.gnss.push_back(g);
+  }
+  return out;
+}
+
+Flight ToFlight(const SimOutput& sim) {
+  Flight f;
+  f.name = sim.name;
+  f.imu = sim.imu;
+  f.gnss = sim.gnss;
+  f.truth = sim.truth;
+  f.truth_drift_b = sim.drift_b;
+  f.initial = sim.initial;
+  f.gnss_latency_s = sim.gnss_latency_s;
+  return f;
+}
+
+void WriteSimulation(const SimOutput& sim, const std::string& dir) {
+  std::vector<ImuSample> imu;
+  imu.reserve(sim.imu.size() + 1);
+  ImuSample first;
+  first.t_ns = sim.initial.t_ns;  // opens the first interval
+  imu.push_back(first);
+  imu.insert(imu.end(), sim.imu.begin(), sim.imu.end());
+  io::WriteImuIncrements(dir + "/imu.csv", imu);
+  io::WriteGnss(dir + "/gnss.csv", sim.gnss);
+  io::WriteNav(dir + "/truth.csv", sim.truth);
+
+  const Vec3 d = sim.drift_b * units::kRadPerSecToDegPerHour;
+  const NavState& s0 = sim.initial;
+  const EulerAngles e = s0.euler();
+  io::TextWriter w(dir + "/flight.yaml");
+  w.Printf("# Written by driftlab simulate. Paths are relative to this file.");
+  w.Printf("name: %s", sim.name.c_str());
+  w.Printf("imu: {file: imu.csv, format: increments, axes: rfu}");
+  w.Printf("gnss: {file: gnss.csv, latency_s: %.6f, sigma_v_mps: %.6f}", sim.gnss_latency_s,
+           sim.gnss_sigma_v_mps);
+  w.Printf("truth: {file: truth.csv, drift_deg_per_h: [%.9g, %.9g, %.9g]}", d.x(), d.y(), d.z());
+  w.Printf("initial: {t_s: %.9f, lat_deg: %.12f, lon_deg: %.12f, h_m: %.6f,", NsToSeconds(s0.t_ns),
+           units::RadToDeg(s0.lat_rad), units::RadToDeg(s0.lon_rad), s0.h_m);
+  w.Printf("          v_enu_mps: [%.9f, %.9f, %.9f],", s0.v_n.x(), s0.v_n.y(), s0.v_n.z());
+  w.Printf("          roll_deg: %.10f, pitch_deg: %.10f, heading_deg: %.10f}",
+           units::RadToDeg(e.roll_rad), units::RadToDeg(e.pitch_rad),
+           units::RadToDeg(e.heading_rad));
+  w.Close();
+}
+
+}  // namespace driftlab::sim

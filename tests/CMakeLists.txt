@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB_RECURSE DRIFTLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/ins/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/estimators/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp)
+add_executable(driftlab_tests ${DRIFTLAB_TEST_SOURCES})
+target_include_directories(driftlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(driftlab_tests PRIVATE driftlab::core GTest::gtest GTest::gtest_main)
+target_compile_definitions(driftlab_tests PRIVATE
+  DRIFTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DRIFTLAB_CLI="$<TARGET_FILE:driftlab>")
+find_package(GeographicLib QUIET)
+if(GeographicLib_FOUND)
+  target_link_libraries(driftlab_tests PRIVATE ${GeographicLib_LIBRARIES})
+  target_include_directories(driftlab_tests PRIVATE ${GeographicLib_INCLUDE_DIRS})
+  target_compile_definitions(driftlab_tests PRIVATE DRIFTLAB_HAVE_GEOGRAPHICLIB=1)
+endif()
+add_dependencies(driftlab_tests driftlab)
+gtest_discover_tests(driftlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

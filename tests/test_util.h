@@ -1,0 +1,45 @@
+// Shared helpers for the tests: paths, scenarios, error metrics.
+#pragma once
+
+#include <string>
+
+#include "driftlab/core/earth.h"
+#include "driftlab/ins/nav_state.h"
+#include "driftlab/sim/scenario.h"
+
+namespace driftlab::test {
+
+inline std::string SourcePath(const std::string& rel) {
+  return std::string(DRIFTLAB_SOURCE_DIR) + "/" + rel;
+}
+
+inline sim::Scenario HeliScenario() {
+  return sim::LoadScenario(SourcePath("configs/scenarios/heli_moscow_60min.yaml"));
+}
+
+/// Horizontal position error in metres.
+inline double HorizontalErrorM(const NavState& a, const NavState& b) {
+  return earth::EnOffsetM(b.lat_rad, b.lon_rad, a.lat_rad, a.lon_rad).norm();
+}
+
+/// Attitude error angle in radians.
+inline double AttitudeErrorRad(const NavState& a, const NavState& b) {
+  return LogSO3(a.C_n_b().transpose() * b.C_n_b()).norm();
+}
+
+/// A straight-and-level (or stationary) profile of the given duration.
+inline sim::MotionProfile StraightProfile(double duration_s, double speed_mps,
+                                          double lat_deg = 55.75) {
+  sim::MotionProfile p;
+  p.lat_deg = lat_deg;
+  p.lon_deg = 37.62;
+  p.h_m = 600.0;
+  p.speed_mps = speed_mps;
+  sim::Segment s;
+  s.type = sim::Segment::Type::kStraight;
+  s.duration_s = duration_s;
+  p.segments = {s};
+  return p;
+}
+
+}  // namespace driftlab::test
