@@ -17,3 +17,15 @@ if(GeographicLib_FOUND)
 endif()
 add_dependencies(driftlab_tests driftlab)
 gtest_discover_tests(driftlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Tests of the Ceres back-end link the solvers target (the only one that links Ceres).
+file(GLOB DRIFTLAB_SOLVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solvers/*.cpp)
+if(TARGET driftlab_solvers AND DRIFTLAB_SOLVER_TEST_SOURCES)
+  add_executable(driftlab_solver_tests ${DRIFTLAB_SOLVER_TEST_SOURCES})
+  target_include_directories(driftlab_solver_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(driftlab_solver_tests PRIVATE driftlab::solvers GTest::gtest GTest::gtest_main)
+  target_compile_definitions(driftlab_solver_tests PRIVATE
+    DRIFTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DRIFTLAB_CLI="$<TARGET_FILE:driftlab>")
+  add_dependencies(driftlab_solver_tests driftlab)
+  gtest_discover_tests(driftlab_solver_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()

@@ -8,5 +8,6 @@ namespace driftlab::cli {
 
 void AddSimulateCommand(CLI::App& app);
 void AddInsCommand(CLI::App& app);
+void AddEstimateCommand(CLI::App& app);
 
 }  // namespace driftlab::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   driftlab::cli::AddSimulateCommand(app);
   driftlab::cli::AddInsCommand(app);
+  driftlab::cli::AddEstimateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,70 @@
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "commands.h"
+#include "driftlab/core/units.h"
+#include "driftlab/io/drift_io.h"
+#include "driftlab/io/flight_loader.h"
+#include "driftlab/io/input_error.h"
+#include "driftlab/io/output_dir.h"
+#include "estimator_factory.h"
+#include "summary_json.h"
+
+namespace driftlab::cli {
+
+void AddEstimateCommand(CLI::App& app) {
+  auto* cmd =
+      app.add_subcommand("estimate", "Estimate the gyro drifts of a flight with one method");
+  struct Args {
+    std::string flight, out, method = "kalman";
+    bool smooth = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("FLIGHT", args->flight, "flight YAML")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--method", args->method, "kalman | compensation | smoother")
+      ->capture_default_str();
+  cmd->add_flag("--smooth", args->smooth, "kalman: also run the RTS backward pass (kalman_rts)");
+  cmd->add_option("--out", args->out, "output folder")->required();
+  cmd->callback([args]() {
+    const Flight flight = io::LoadFlight(args->flight);
+    std::vector<std::string> methods = {args->method};
+    if (args->smooth) {
+      if (args->method != "kalman") throw InputError("--smooth", "only applies to --method kalman");
+      methods.push_back("kalman_rts");
+    }
+    io::OutputDir dir(args->out);
+    Json summary;
+    summary["flight"] = flight.name;
+    summary["duration_s"] = flight.DurationS();
+    Json jm;
+    for (const std::string& m : methods) {
+      auto est = MakeEstimator(m);
+      std::fprintf(stderr, "estimate: %s on %s (%.0f s of flight)...\n", m.c_str(),
+                   flight.name.c_str(), flight.DurationS());
+      const auto t0 = std::chrono::steady_clock::now();
+      DriftEstimate e = est->Run(flight);
+      e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      io::WriteDriftHistory(dir.File(m == methods.front() ? "drift.csv" : "drift_" + m + ".csv"),
+                            e.history);
+      jm[m] = EstimateJson(e, flight);
+      const Vec3 d = e.drift_b * units::kRadPerSecToDegPerHour;
+      const Vec3 s = e.sigma_b * units::kRadPerSecToDegPerHour;
+      std::printf(
+          "%-13s drift [deg/h]  x %9.4f +/- %.4f   y %9.4f +/- %.4f   z %9.4f +/- %.4f   (%.2f "
+          "s)\n",
+          m.c_str(), d.x(), s.x(), d.y(), s.y(), d.z(), s.z(), e.wall_s);
+      if (flight.truth_drift_b) {
+        const Vec3 err = (e.drift_b - *flight.truth_drift_b) * units::kRadPerSecToDegPerHour;
+        std::printf("%-13s error vs truth  x %9.4f            y %9.4f            z %9.4f\n", "",
+                    err.x(), err.y(), err.z());
+      }
+    }
+    summary["methods"] = jm;
+    WriteJson(dir.File("summary.json"), summary);
+    dir.Commit();
+    std::printf("results in %s/ (drift.csv, summary.json)\n", args->out.c_str());
+  });
+}
+
+}  // namespace driftlab::cli

@@ -1,0 +1,24 @@
+#include "estimator_factory.h"
+
+#include "driftlab/io/input_error.h"
+
+namespace driftlab::cli {
+
+const std::vector<std::string>& KnownMethods() {
+  static const std::vector<std::string> kMethods = {"kalman", "kalman_rts", "compensation",
+                                                    "smoother"};
+  return kMethods;
+}
+
+std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method) {
+  // KALMAN_FACTORY
+  // KALMAN_RTS_FACTORY
+  // COMPENSATION_FACTORY
+  // SMOOTHER_FACTORY
+  std::string known;
+  for (const auto& m : KnownMethods()) known += (known.empty() ? "" : "|") + m;
+  throw InputError("--method",
+                   "unknown or unavailable method '" + method + "' (expected " + known + ")");
+}
+
+}  // namespace driftlab::cli

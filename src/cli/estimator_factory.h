@@ -1,0 +1,20 @@
+// Dispatch on the method name: the only place that knows every estimator (the smoother lives
+// in solvers/, the others in the core library).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "driftlab/estimators/estimator.h"
+
+namespace driftlab::cli {
+
+/// Method names accepted on the command line, in report order.
+const std::vector<std::string>& KnownMethods();
+
+/// One estimator by name (kalman, kalman_rts, compensation, smoother); throws InputError for
+/// an unknown name.
+std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method);
+
+}  // namespace driftlab::cli

@@ -1,0 +1,22 @@
+// summary.json fragments: one estimate as JSON in human units (deg/h), null for an axis a method
+// does not estimate.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "driftlab/estimators/estimator.h"
+#include "driftlab/ins/free_inertial.h"
+
+namespace driftlab::cli {
+
+using Json = nlohmann::ordered_json;
+
+/// [x, y, z] in deg/h from rad/s; NaN -> null.
+Json DegPerHour(const Vec3& rad_per_s);
+/// {"drift_deg_per_h", "sigma_deg_per_h", ["error_deg_per_h"], "wall_s", "diagnostics", ...}.
+Json EstimateJson(const DriftEstimate& e, const Flight& flight);
+Json StatsJson(const VelocityErrorStats& s);
+/// Write JSON to a file (pretty-printed).
+void WriteJson(const std::string& path, const Json& j);
+
+}  // namespace driftlab::cli

@@ -1,0 +1,113 @@
+#include "driftlab/ins/linearized_flight.h"
+
+#include "driftlab/core/earth.h"
+#include "driftlab/ins/ins_runner.h"
+
+namespace driftlab {
+
+ErrorModelPropagator::ErrorModelPropagator(const ErrorModelOptions& model,
+                                           double propagation_interval_s)
+    : model_(model), interval_s_(propagation_interval_s), n_(model.num_states()) {
+  A_acc_ = ErrMat::Identity(n_, n_);
+  Q_acc_ = ErrMat::Zero(n_, n_);
+}
+
+void ErrorModelPropagator::AddImuStep(const Strapdown& ins, double dt) {
+  sum_f_dt_ += ins.f_n() * dt;
+  pending_dt_ += dt;
+  if (pending_dt_ >= interval_s_ - 1e-9) FlushSub(ins);
+}
+
+void ErrorModelPropagator::FlushSub(const Strapdown& ins) {
+  if (pending_dt_ <= 0.0) return;
+  const NavState& s = ins.state();
+  LinearizationPoint p;
+  p.lat_rad = s.lat_rad;
+  p.h_m = s.h_m;
+  p.v_n = s.v_n;
+  p.f_n = sum_f_dt_ / pending_dt_;
+  p.C_n_b = s.C_n_b();
+  p.gravity_mps2 = earth::NormalGravity(s.lat_rad, s.h_m);
+  ErrMat F, Qc, A, Qd;
+  ContinuousModel(model_, p, &F, &Qc);
+  Discretize(F, Qc, pending_dt_, &A, &Qd);
+  A_acc_ = A * A_acc_;
+  Q_acc_ = A * Q_acc_ * A.transpose() + Qd;
+  acc_dt_ += pending_dt_;
+  pending_dt_ = 0.0;
+  sum_f_dt_.setZero();
+}
+
+void ErrorModelPropagator::Take(const Strapdown& ins, ErrMat* A, ErrMat* Qd) {
+  FlushSub(ins);
+  *A = A_acc_;
+  *Qd = 0.5 * (Q_acc_ + Q_acc_.transpose());
+  A_acc_.setIdentity(n_, n_);
+  Q_acc_.setZero(n_, n_);
+  acc_dt_ = 0.0;
+}
+
+namespace {
+
+class LinearizingObserver : public InsObserver {
+ public:
+  LinearizingObserver(const Flight& f, const LinearizeOptions& o, LinearizedFlight* out)
+      : flight_(f), opt_(o), out_(out), prop_(o.model, o.propagation_interval_s) {
+    last_epoch_ns_ = f.initial.t_ns;
+    prev_ns_ = f.initial.t_ns;
+  }
+  void OnImu(Strapdown& ins, const ImuSample& s) override {
+    prop_.AddImuStep(ins, DtSeconds(prev_ns_, s.t_ns));
+    prev_ns_ = s.t_ns;
+    // Prediction-only epochs through GNSS gaps.
+    if (DtSeconds(last_epoch_ns_, s.t_ns) >= opt_.max_prediction_gap_s - 1e-9) {
+      const bool gnss_now =
+          next_gnss_ < flight_.gnss.size() && flight_.gnss[next_gnss_].t_ns <= s.t_ns;
+      if (!gnss_now) Emit(ins, s.t_ns, nullptr, nullptr, 0);
+    }
+  }
+  void OnGnss(Strapdown& ins, const GnssSample& g, const NavState& at) override {
+    Emit(ins, g.t_ns, &g, &at, next_gnss_);
+    ++next_gnss_;
+  }
+
+ private:
+  void Emit(Strapdown& ins, TimeNs t_ns, const GnssSample* g, const NavState* at, size_t index) {
+    LinearizedEpoch e;
+    e.t_ns = t_ns;
+    prop_.Take(ins, &e.A, &e.Qd);
+    e.C_n_b = ins.state().C_n_b();
+    if (g) {
+      e.has_measurement = true;
+      e.z = (at->v_n - g->v_n).head<2>();
+      e.R = Eigen::Matrix2d::Identity() * g->sigma_v_mps * g->sigma_v_mps;
+      e.gnss_index = index;
+    }
+    out_->epochs.push_back(std::move(e));
+    last_epoch_ns_ = t_ns;
+  }
+
+  const Flight& flight_;
+  const LinearizeOptions& opt_;
+  LinearizedFlight* out_;
+  ErrorModelPropagator prop_;
+  TimeNs last_epoch_ns_, prev_ns_;
+  size_t next_gnss_ = 0;
+};
+
+}  // namespace
+
+LinearizedFlight Linearize(const Flight& flight, const LinearizeOptions& o) {
+  LinearizedFlight out;
+  out.model = o.model;
+  out.t0_ns = o.initial.t_ns;
+  out.epochs.reserve(flight.gnss.size() + 16);
+  Strapdown ins(o.initial);
+  ins.SetGyroDrift(o.drift_b);
+  ins.SetAccelBias(o.accel_bias_b);
+  LinearizingObserver obs(flight, o, &out);
+  RunInertial(flight, ins, &obs);
+  return out;
+}
+
+}  // namespace driftlab
