@@ -1,0 +1,32 @@
+// Kalman filter and Rauch-Tung-Striebel backward pass over a LinearizedFlight (the open-loop
+// linear problem). The Kalman estimator (method 1) uses it in its open-loop mode, and the batch
+// smoother is cross-checked against its RTS output on the same A_k, Qd_k, R_k.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "driftlab/estimators/estimator.h"
+#include "driftlab/ins/linearized_flight.h"
+
+namespace driftlab {
+
+struct LinearKalmanOptions {
+  /// Chi-square gate on the 2-dof NIS; infinity disables gating.
+  double gate_chi2 = std::numeric_limits<double>::infinity();
+  bool smooth = true;  ///< run the RTS backward pass
+};
+
+struct LinearKalmanResult {
+  // One entry per epoch of the LinearizedFlight (after its update, if any).
+  std::vector<ErrVec> x_filt, x_smooth;
+  std::vector<ErrMat> P_filt, P_smooth;
+  std::vector<InnovationSample> innovations;  ///< one per measurement epoch
+  long updates = 0, rejected = 0;
+};
+
+/// x0, P0: the prior at lin.t0_ns.
+LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0, const ErrMat& P0,
+                                   const LinearKalmanOptions& options);
+
+}  // namespace driftlab
