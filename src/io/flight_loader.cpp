@@ -9,6 +9,7 @@
 #include "driftlab/io/imu_reader.h"
 #include "driftlab/io/input_error.h"
 #include "driftlab/io/nav_io.h"
+#include "driftlab/io/onboard_reader.h"
 #include "driftlab/io/strict_yaml.h"
 
 namespace driftlab {
@@ -86,6 +87,15 @@ Flight LoadFlight(const std::string& yaml_path) {
     top.Child("truth");
   }
 
+  // --- onboard reference (optional, not truth) ---
+  std::string onboard_file, onboard_format = "umn_thor_nav";
+  {
+    YamlMap ob = top.Child("onboard_gyro_bias");
+    ob.Get("file", &onboard_file);
+    ob.GetEnum("format", {"umn_thor_nav"}, &onboard_format);
+    ob.CheckUnknown();
+  }
+
   // --- initial ---
   YamlMap init = top.Child("initial");
   double t0_s = 0.0, lat_deg = 0.0, lon_deg = 0.0, h_m = 0.0;
@@ -144,6 +154,11 @@ Flight LoadFlight(const std::string& yaml_path) {
     truth_file = Resolve(yaml_path, truth_file);
     if (!fs::exists(truth_file)) top.Error("truth", "file '" + truth_file + "' does not exist");
   }
+  if (!onboard_file.empty()) {
+    onboard_file = Resolve(yaml_path, onboard_file);
+    if (!fs::exists(onboard_file))
+      top.Error("onboard_gyro_bias", "file '" + onboard_file + "' does not exist");
+  }
   errors->ThrowIfAny();
 
   // --- data ---
@@ -151,6 +166,8 @@ Flight LoadFlight(const std::string& yaml_path) {
   ImuLog log = ReadImu(imu_file, imu_opt);
   std::vector<GnssSample> gnss_all = ReadGnss(gnss_file, gnss_opt);
   if (!truth_file.empty()) f.truth = ReadNav(truth_file);
+  if (!onboard_file.empty())
+    f.onboard_gyro_bias = ReadOnboardGyroBias(onboard_file, onboard_format);
 
   // Snap the start to the last IMU stamp at or before initial.t_s.
   const TimeNs t0_req = SecondsToNs(t0_s);
