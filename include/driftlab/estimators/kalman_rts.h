@@ -1,0 +1,27 @@
+// The Rauch-Tung-Striebel backward pass shared by the open-loop filter (RunLinearKalman) and the
+// closed-loop filter (whose resets are known inputs of the same linear system).
+//
+// System: x_k = A_k (x_{k-1} - u_{k-1}) + w_k, w_k ~ N(0, Qd_k), with u_{k-1} a known input (the
+// closed-loop reset; zero in open loop). Given the filtered x_f_k, P_f_k and the one-step
+// predictions x_p_{k+1} = A_{k+1} (x_f_k - u_k), P_p_{k+1} = A_{k+1} P_f_k A_{k+1}^T + Qd_{k+1}:
+//   G_k   = P_f_k A_{k+1}^T P_p_{k+1}^{-1}
+//   x_s_k = x_f_k + G_k (x_s_{k+1} - x_p_{k+1})
+//   P_s_k = P_f_k + G_k (P_s_{k+1} - P_p_{k+1}) G_k^T
+// starting from x_s_N = x_f_N, P_s_N = P_f_N. Exact (no tuning); P_p is factorised by Cholesky
+// (LDLT if it is only semi-definite).
+#pragma once
+
+#include <vector>
+
+#include "driftlab/ins/error_model.h"
+
+namespace driftlab {
+
+/// A[k], Qd[k]: transition into epoch k (A[0] unused). x_pred[k]: prediction for epoch k
+/// (x_pred[0] unused). Writes x_smooth, P_smooth (resized to the number of epochs).
+void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<const ErrMat*>& Qd,
+                     const std::vector<ErrVec>& x_filt, const std::vector<ErrMat>& P_filt,
+                     const std::vector<ErrVec>& x_pred, std::vector<ErrVec>* x_smooth,
+                     std::vector<ErrMat>* P_smooth);
+
+}  // namespace driftlab
