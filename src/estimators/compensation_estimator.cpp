@@ -1,0 +1,324 @@
+#include "driftlab/estimators/compensation_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "driftlab/core/earth.h"
+#include "driftlab/core/units.h"
+#include "driftlab/estimators/manoeuvre_detector.h"
+#include "driftlab/ins/error_model.h"
+#include "driftlab/ins/ins_runner.h"
+#include "driftlab/io/input_error.h"
+
+namespace driftlab {
+
+double CompensationK2(double k1_per_s, double gravity_mps2) {
+  return k1_per_s * k1_per_s / (2.0 * gravity_mps2);
+}
+
+namespace {
+
+/// Weighted batch means of the usable (x, y) drift samples. Batches never span a gap; a batch
+/// closes when it covers batch_s, and a partial batch at the end of a segment is kept if it
+/// covers at least half of batch_s. var(mean) ~ nb/(nb-1) sum w_i^2 (m_i - m)^2 / (sum w_i)^2.
+class BatchMeans {
+ public:
+  explicit BatchMeans(double batch_s) : batch_ns_(SecondsToNs(batch_s)) {}
+
+  void Add(TimeNs t_ns, const Eigen::Vector2d& x) {
+    if (n_ == 0) t_first_ns_ = t_ns;
+    t_last_ns_ = t_ns;
+    sum_ += x;
+    ++n_;
+    if (t_last_ns_ - t_first_ns_ >= batch_ns_) Close();
+  }
+  /// End of a usable segment.
+  void Break() {
+    if (n_ > 0 && 2 * (t_last_ns_ - t_first_ns_) >= batch_ns_) Close();
+    Reset();
+  }
+  int num_batches() const { return static_cast<int>(means_.size()); }
+  /// Standard error of the weighted batch mean per axis; NaN with fewer than two batches.
+  Eigen::Vector2d StandardError() const {
+    const int nb = num_batches();
+    if (nb < 2) return Eigen::Vector2d::Constant(kNaN);
+    double w_sum = 0.0;
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    for (int i = 0; i < nb; ++i) {
+      w_sum += weights_[i];
+      m += weights_[i] * means_[i];
+    }
+    m /= w_sum;
+    Eigen::Vector2d s = Eigen::Vector2d::Zero();
+    for (int i = 0; i < nb; ++i) s += (weights_[i] * (means_[i] - m)).cwiseAbs2();
+    return (s * (static_cast<double>(nb) / (nb - 1))).cwiseSqrt() / w_sum;
+  }
+
+ private:
+  void Close() {
+    means_.push_back(sum_ / static_cast<double>(n_));
+    weights_.push_back(static_cast<double>(n_));
+    Reset();
+  }
+  void Reset() {
+    sum_.setZero();
+    n_ = 0;
+  }
+  TimeNs batch_ns_;
+  TimeNs t_first_ns_ = 0, t_last_ns_ = 0;
+  Eigen::Vector2d sum_ = Eigen::Vector2d::Zero();
+  long n_ = 0;
+  std::vector<Eigen::Vector2d> means_;
+  std::vector<double> weights_;
+};
+
+/// Median interval between GNSS epochs, s (0 with fewer than two epochs).
+double MedianGnssIntervalS(const std::vector<GnssSample>& gnss) {
+  if (gnss.size() < 2) return 0.0;
+  std::vector<TimeNs> d;
+  d.reserve(gnss.size() - 1);
+  for (size_t i = 1; i < gnss.size(); ++i) d.push_back(gnss[i].t_ns - gnss[i - 1].t_ns);
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return NsToSeconds(d[d.size() / 2]);
+}
+
+/// The loop itself: rides in the mechanization through the InsObserver hooks.
+class CompensationLoop : public InsObserver {
+ public:
+  CompensationLoop(const Flight& flight, DriftEstimate* out)
+      : o_(flight.compensation),
+        out_(out),
+        detector_(flight.compensation.manoeuvre),
+        batches_(flight.compensation.batch_s) {
+    gravity_mps2_ = earth::NormalGravity(flight.initial.lat_rad, flight.initial.h_m);
+    k1_ = o_.k1_per_s;
+    k2_ = CompensationK2(k1_, gravity_mps2_);
+    const double median_s = MedianGnssIntervalS(flight.gnss);
+    gap_s_ = o_.gnss_gap_s > 0.0 ? o_.gnss_gap_s : (median_s > 0.0 ? 3.0 * median_s : 1e9);
+    gap_ns_ = SecondsToNs(std::min(gap_s_, 1e9));
+    settle_ns_ = SecondsToNs(o_.settle_s);
+    history_period_ns_ = std::max<TimeNs>(1, SecondsToNs(1.0 / o_.history_rate_hz));
+    t_prev_ns_ = flight.initial.t_ns;
+    t_last_gnss_ns_ = flight.initial.t_ns;
+    next_history_ns_ = flight.initial.t_ns;
+    out_->history.reserve(static_cast<size_t>(flight.DurationS() * o_.history_rate_hz) + 2);
+    out_->diagnostics.innovations.reserve(flight.gnss.size());
+  }
+
+  void OnImu(Strapdown& ins, const ImuSample& s) override {
+    // Rows for the grid times up to the previous step, with the state after its GNSS epochs.
+    EmitHistory(t_prev_ns_);
+    const double dt = DtSeconds(t_prev_ns_, s.t_ns);
+    t_prev_ns_ = s.t_ns;
+
+    const bool manoeuvre = detector_.Update(s.t_ns, dt, SignalsFrom(ins));
+    const bool outage = s.t_ns - t_last_gnss_ns_ > gap_ns_;
+    if (outage && !in_outage_) {
+      in_outage_ = true;
+      ++outages_;
+      outage_start_ns_ = t_last_gnss_ns_;
+    }
+    if ((manoeuvre || outage) && closed_) Open();
+    if (!closed_) ApplyOpenLoopFeedback(ins);
+  }
+
+  void OnGnss(Strapdown& ins, const GnssSample& g, const NavState& at) override {
+    ++out_->diagnostics.gnss_epochs;
+    if (in_outage_) {
+      in_outage_ = false;
+      outage_s_ += DtSeconds(outage_start_ns_, g.t_ns);
+    }
+    t_last_gnss_ns_ = g.t_ns;
+    // dV = V_INS - V_GNSS at the GNSS time of validity (eq. 2).
+    const Eigen::Vector2d dv = at.v_n.head<2>() - g.v_n.head<2>();
+    InnovationSample inn;
+    inn.t_ns = g.t_ns;
+    inn.innov_e_mps = dv.x();
+    inn.innov_n_mps = dv.y();
+    inn.used = !detector_.in_manoeuvre();
+    out_->diagnostics.innovations.push_back(inn);
+    if (detector_.in_manoeuvre()) {
+      ++out_->diagnostics.rejected;
+      return;
+    }
+    if (!closed_) {
+      closed_ = true;
+      t_closed_ns_ = g.t_ns;
+    }
+    ++out_->diagnostics.updates;
+
+    // Eq. 3: f_E = -K1 dVE, f_N = -K1 dVN; w_E = -K2 dVN, w_N = K2 dVE. Held until the next epoch.
+    const Vec3 f_c_n(-k1_ * dv.x(), -k1_ * dv.y(), 0.0);
+    const Vec3 w_c_n(-k2_ * dv.y(), k2_ * dv.x(), 0.0);
+    ins.SetFeedback(f_c_n, w_c_n);
+
+    // The loop's drift estimate: drift_b = P^T w_c_n (x, y; z is not observed).
+    const Mat3 P = DriftProjectionMatrix(o_.projection, at.C_n_b());
+    const Eigen::Vector2d d_b = (P.transpose() * w_c_n).head<2>();
+    raw_b_ = d_b;
+    have_raw_ = true;
+    // Low-pass of the estimate, held while the loop is open.
+    const double dt_hold = have_hold_ ? DtSeconds(t_hold_ns_, g.t_ns) : 0.0;
+    const double k = have_hold_ ? 1.0 - std::exp(-dt_hold / o_.hold_tau_s) : 1.0;
+    hold_b_ += k * (d_b - hold_b_);
+    have_hold_ = true;
+    t_hold_ns_ = g.t_ns;
+
+    if (g.t_ns - t_closed_ns_ >= settle_ns_) {
+      sum_b_ += d_b;
+      ++n_usable_;
+      batches_.Add(g.t_ns, d_b);
+      dv_sq_sum_ += dv.squaredNorm();
+    }
+  }
+
+  void Finish(const Flight& flight) {
+    const TimeNs t_end = flight.imu.empty() ? flight.initial.t_ns : flight.imu.back().t_ns;
+    EmitHistory(t_end);
+    detector_.Finish(t_end);
+    batches_.Break();
+    if (in_outage_) outage_s_ += DtSeconds(outage_start_ns_, t_end);
+
+    DriftEstimate& e = *out_;
+    EstimatorDiagnostics& d = e.diagnostics;
+    const Eigen::Vector2d se = batches_.StandardError();
+    if (n_usable_ > 0) {
+      const Eigen::Vector2d m = sum_b_ / static_cast<double>(n_usable_);
+      e.drift_b = Vec3(m.x(), m.y(), kNaN);
+      e.sigma_b = Vec3(se.x(), se.y(), kNaN);
+    }
+    double manoeuvre_s = 0.0;
+    for (const ManoeuvreInterval& iv : detector_.intervals()) manoeuvre_s += iv.DurationS();
+    const double median_s = MedianGnssIntervalS(flight.gnss);
+    const double r_m = earth::kA;
+    const double w0 = std::sqrt(gravity_mps2_ * (k2_ + 1.0 / r_m));
+    d.figures = {
+        {"k1_per_s", k1_},
+        {"k2_per_m", k2_},
+        {"gravity_mps2", gravity_mps2_},
+        {"damping", k1_ / (2.0 * w0)},
+        {"envelope_time_constant_s", 2.0 / k1_},
+        {"natural_period_s", 2.0 * units::kPi / w0},
+        {"settle_s", o_.settle_s},
+        {"gnss_gap_s", gap_s_},
+        {"manoeuvres", static_cast<double>(detector_.intervals().size())},
+        {"manoeuvre_s", manoeuvre_s},
+        {"outages", static_cast<double>(outages_)},
+        {"outage_s", outage_s_},
+        {"usable_epochs", static_cast<double>(n_usable_)},
+        {"usable_s", static_cast<double>(n_usable_) * median_s},
+        {"batches", static_cast<double>(batches_.num_batches())},
+        {"batch_s", o_.batch_s},
+        {"usable_dv_rms_mps",
+         n_usable_ > 0 ? std::sqrt(dv_sq_sum_ / static_cast<double>(n_usable_)) : kNaN},
+    };
+    d.notes.push_back(
+        "z drift: not observed by the horizontal Schuler loop (reported as NaN, not 0)");
+    d.notes.push_back(
+        "sigma: batch-means standard error over " + std::to_string(batches_.num_batches()) +
+        " batches of " + Fmt(o_.batch_s) +
+        " s; it covers the noise of the loop output, not a heading error Phi_U, which biases "
+        "the east-channel rate feedback by Omega cos(lat) Phi_U (about 0.15 deg/h per degree at "
+        "55.75 N)");
+    if (n_usable_ == 0)
+      d.notes.push_back("no usable epochs (all in manoeuvres, outages or settling): no estimate");
+    else if (batches_.num_batches() < 2)
+      d.notes.push_back("fewer than two batches: no standard error");
+    if (o_.projection == DriftProjection::kHeadingOnly)
+      d.notes.push_back("projection heading_only: the paper's level-flight C_n_b = Rz(-H)");
+
+    const Vec3 dd = e.drift_b * units::kRadPerSecToDegPerHour;
+    const Vec3 ss = e.sigma_b * units::kRadPerSecToDegPerHour;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "compensation loop K1 = %.3g 1/s, K2 = %.3g 1/m: drift x %.4f +/- %.4f, y %.4f "
+                  "+/- %.4f deg/h (z not observed); %ld usable epochs, %zu manoeuvres (%.0f s), "
+                  "%d outages (%.0f s)",
+                  k1_, k2_, dd.x(), ss.x(), dd.y(), ss.y(), n_usable_, detector_.intervals().size(),
+                  manoeuvre_s, outages_, outage_s_);
+    e.summary = buf;
+  }
+
+ private:
+  static std::string Fmt(double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", x);
+    return b;
+  }
+
+  void Open() {
+    closed_ = false;
+    batches_.Break();
+  }
+
+  /// f_c = 0; w_c from the held body estimate rotated with the current attitude, or zero.
+  void ApplyOpenLoopFeedback(Strapdown& ins) {
+    Vec3 w_c_n = Vec3::Zero();
+    if (o_.open_loop_rate == OpenLoopRate::kHoldBody && have_hold_) {
+      const Mat3 P = DriftProjectionMatrix(o_.projection, ins.state().C_n_b());
+      w_c_n = P * Vec3(hold_b_.x(), hold_b_.y(), 0.0);
+    }
+    ins.SetFeedback(Vec3::Zero(), w_c_n);
+  }
+
+  void EmitHistory(TimeNs t_ns) {
+    if (next_history_ns_ > t_ns) return;
+    DriftHistorySample h;
+    h.t_ns = t_ns;
+    if (closed_) {
+      if (o_.history == CompensationHistory::kRaw) {
+        if (have_raw_) h.drift_b = Vec3(raw_b_.x(), raw_b_.y(), kNaN);
+      } else if (n_usable_ > 0) {
+        const Eigen::Vector2d m = sum_b_ / static_cast<double>(n_usable_);
+        const Eigen::Vector2d se = batches_.StandardError();
+        h.drift_b = Vec3(m.x(), m.y(), kNaN);
+        h.sigma_b = Vec3(se.x(), se.y(), kNaN);
+      }
+    }
+    out_->history.push_back(h);
+    // Next grid time strictly after t_ns.
+    next_history_ns_ += ((t_ns - next_history_ns_) / history_period_ns_ + 1) * history_period_ns_;
+  }
+
+  CompensationOptions o_;
+  DriftEstimate* out_;
+  ManoeuvreDetector detector_;
+  BatchMeans batches_;
+  double gravity_mps2_ = 9.81, k1_ = 0.1, k2_ = 0.0;
+  double gap_s_ = 0.0;
+  TimeNs gap_ns_ = 0, settle_ns_ = 0, history_period_ns_ = 1;
+  TimeNs t_prev_ns_ = 0, t_last_gnss_ns_ = 0, next_history_ns_ = 0;
+  bool closed_ = false;
+  TimeNs t_closed_ns_ = 0;
+  bool in_outage_ = false;
+  int outages_ = 0;
+  TimeNs outage_start_ns_ = 0;
+  double outage_s_ = 0.0;
+  Eigen::Vector2d raw_b_ = Eigen::Vector2d::Zero();
+  bool have_raw_ = false;
+  Eigen::Vector2d hold_b_ = Eigen::Vector2d::Zero();
+  bool have_hold_ = false;
+  TimeNs t_hold_ns_ = 0;
+  Eigen::Vector2d sum_b_ = Eigen::Vector2d::Zero();
+  long n_usable_ = 0;
+  double dv_sq_sum_ = 0.0;
+};
+
+}  // namespace
+
+DriftEstimate CompensationEstimator::Run(const Flight& flight) {
+  std::string why;
+  if (!flight.compensation.Validate(&why)) throw InputError("compensation", why);
+  if (flight.imu.empty()) throw InputError("compensation", "the flight has no IMU records");
+  DriftEstimate e;
+  e.method = name();
+  Strapdown ins(flight.initial);
+  CompensationLoop loop(flight, &e);
+  RunInertial(flight, ins, &loop);
+  loop.Finish(flight);
+  return e;
+}
+
+}  // namespace driftlab

@@ -1,0 +1,59 @@
+#include "driftlab/estimators/manoeuvre_detector.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "driftlab/core/earth.h"
+#include "driftlab/core/units.h"
+
+namespace driftlab {
+
+ManoeuvreSignals SignalsFrom(const Strapdown& ins) {
+  const NavState& s = ins.state();
+  ManoeuvreSignals out;
+  // w_nb_b = w_ib_b - C_b_n w_in_n (w_in_n at the last step's mid-point).
+  out.w_nb_b = ins.w_ib_b() - s.C_n_b().transpose() * ins.w_in_n();
+  // a_n = f_n + g_n - (2 w_ie_n + w_en_n) x v_n; gravity is vertical, so only the Coriolis and
+  // transport terms remain in the horizontal part.
+  const Vec3 w_ie_n = earth::EarthRateN(s.lat_rad);
+  const Vec3 w_en_n = ins.w_in_n() - w_ie_n;
+  const Vec3 a_n = ins.f_n() - (2.0 * w_ie_n + w_en_n).cross(s.v_n);
+  out.a_h_n = a_n.head<2>();
+  return out;
+}
+
+ManoeuvreDetector::ManoeuvreDetector(const ManoeuvreOptions& options)
+    : o_(options),
+      rate_on_(units::DegToRad(options.turn_rate_on_deg_s)),
+      rate_off_(units::DegToRad(options.turn_rate_off_deg_s)) {}
+
+bool ManoeuvreDetector::Update(TimeNs t_ns, double dt_s, const ManoeuvreSignals& s) {
+  if (!o_.enabled) return false;
+  if (!have_ || o_.filter_tau_s <= 0.0) {
+    w_f_ = s.w_nb_b;
+    a_f_ = s.a_h_n;
+    have_ = true;
+  } else {
+    // First-order low-pass, exact for a signal held over the step: x += (1 - e^{-dt/tau})(u - x).
+    const double k = 1.0 - std::exp(-std::max(dt_s, 0.0) / o_.filter_tau_s);
+    w_f_ += k * (s.w_nb_b - w_f_);
+    a_f_ += k * (s.a_h_n - a_f_);
+  }
+  const double rate = w_f_.norm(), accel = a_f_.norm();
+  if (!in_manoeuvre_) {
+    if (rate > rate_on_ || accel > o_.horiz_accel_on_mps2) {
+      in_manoeuvre_ = true;
+      intervals_.push_back({t_ns, t_ns});
+    }
+  } else if (rate <= rate_off_ && accel <= o_.horiz_accel_off_mps2) {
+    in_manoeuvre_ = false;
+    intervals_.back().end_ns = t_ns;
+  }
+  return in_manoeuvre_;
+}
+
+void ManoeuvreDetector::Finish(TimeNs t_end_ns) {
+  if (in_manoeuvre_ && !intervals_.empty()) intervals_.back().end_ns = t_end_ns;
+}
+
+}  // namespace driftlab
