@@ -9,6 +9,7 @@ target_include_directories(driftlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(driftlab_tests PRIVATE driftlab::core GTest::gtest GTest::gtest_main)
 target_compile_definitions(driftlab_tests PRIVATE
   DRIFTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DRIFTLAB_CLI="$<TARGET_FILE:driftlab>")
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib QUIET)
 if(GeographicLib_FOUND)
   target_link_libraries(driftlab_tests PRIVATE ${GeographicLib_LIBRARIES})

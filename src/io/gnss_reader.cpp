@@ -85,7 +85,7 @@ void WriteGnss(const std::string& path, const std::vector<GnssSample>& gnss) {
   TextWriter w(path);
   w.Line(kGnssHeader);
   for (const GnssSample& g : gnss) {
-    w.Printf("%.9f,%.10f,%.10f,%.4f,%.5f,%.5f,%.5f,%.4f,%.3f", NsToSeconds(g.t_log_ns),
+    w.Printf("%.9f,%.10f,%.10f,%.4f,%.6f,%.6f,%.6f,%.6g,%.6g", NsToSeconds(g.t_log_ns),
              units::RadToDeg(g.lat_rad), units::RadToDeg(g.lon_rad), g.h_m, g.v_n.x(), g.v_n.y(),
              g.v_n.z(), g.sigma_v_mps, g.sigma_pos_m);
   }

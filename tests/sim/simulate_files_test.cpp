@@ -1,0 +1,49 @@
+// The simulator's files load as they are and keep the perfect-sensor round trip closed: the
+// canonical formats carry enough digits.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "driftlab/core/units.h"
+#include "driftlab/ins/free_inertial.h"
+#include "driftlab/io/flight_loader.h"
+#include "driftlab/sim/simulator.h"
+#include "test_util.h"
+
+namespace driftlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(SimulateFiles, PerfectSensorFlightThroughTheFilesClosesTheRoundTrip) {
+  sim::Scenario sc = test::HeliScenario();
+  sc.profile.segments.resize(6);  // 26 minutes: turns and the climb
+  sc.imu = sim::ImuErrorModel{};
+  sc.imu.rate_hz = 100;
+  sc.gnss.sigma_v_mps = 1e-6;
+  sc.gnss.sigma_pos_m = 1e-6;
+  const fs::path dir = fs::temp_directory_path() / ("driftlab_simfiles_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  sim::WriteSimulation(sim::Simulate(sc, {}), dir.string());
+  const Flight f = io::LoadFlight((dir / "flight.yaml").string());
+  fs::remove_all(dir);
+
+  const FreeInertialResult r = RunFreeInertial(f, Vec3::Zero());
+  double max_pos = 0.0, max_att = 0.0;
+  size_t j = 0;
+  for (const NavState& n : r.nav) {
+    while (j < f.truth.size() && f.truth[j].t_ns < n.t_ns) ++j;
+    if (j == f.truth.size() || f.truth[j].t_ns != n.t_ns) continue;
+    max_pos = std::max(max_pos, test::HorizontalErrorM(n, f.truth[j]));
+    max_att = std::max(max_att, test::AttitudeErrorRad(n, f.truth[j]));
+  }
+  EXPECT_LT(max_pos, 0.5);
+  EXPECT_LT(max_att, 2.0 * units::kArcsecToRad);  // truth.csv stores attitude to 1e-7 deg
+  EXPECT_LT(r.stats.max_e_mps, 2e-3);
+  EXPECT_LT(r.stats.max_n_mps, 2e-3);
+  std::printf("through the files: max horizontal %.3g m, attitude %.3g arcsec, |dV| max %.2e m/s\n",
+              max_pos, max_att / units::kArcsecToRad, std::max(r.stats.max_e_mps, r.stats.max_n_mps));
+}
+
+}  // namespace
+}  // namespace driftlab
