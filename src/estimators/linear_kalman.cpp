@@ -2,18 +2,14 @@
 // LinearizedFlight. No tuning happens here: the model, noise and prior are all inputs.
 #include "driftlab/estimators/linear_kalman.h"
 
-#include <Eigen/Cholesky>
-
 #include "driftlab/estimators/kalman_rts.h"
+#include "driftlab/estimators/kalman_update.h"
 
 namespace driftlab {
 
 LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0, const ErrMat& P0,
                                    const LinearKalmanOptions& options) {
-  const int n = lin.num_states();
   const size_t N = lin.epochs.size();
-  const auto H = VelocityMeasurementMatrix(n);
-  const ErrMat I = ErrMat::Identity(n, n);
 
   LinearKalmanResult r;
   r.x_filt.reserve(N);
@@ -31,26 +27,9 @@ LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0
     if (options.smooth) x_pred.push_back(x);
 
     if (e.has_measurement) {
-      // Innovation y = z - H x, S = H P H^T + R, NIS = y^T S^-1 y.
-      const Eigen::Vector2d y = e.z - H * x;
-      const Eigen::Matrix2d S = H * P * H.transpose() + e.R;
-      const Eigen::LDLT<Eigen::Matrix2d> S_ldlt(S);
-      const double nis = y.dot(S_ldlt.solve(y));
-      InnovationSample in;
+      InnovationSample in = KalmanVelocityUpdate(e.z, e.R, options.gate_chi2, &x, &P);
       in.t_ns = e.t_ns;
-      in.innov_e_mps = y.x();
-      in.innov_n_mps = y.y();
-      in.nis = nis;
-      in.used = !(nis > options.gate_chi2);
       if (in.used) {
-        // K = P H^T S^-1; Joseph form P = (I - K H) P (I - K H)^T + K R K^T.
-        const Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxStates, 2> PHt = P * H.transpose();
-        const Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxStates, 2> K =
-            S_ldlt.solve(PHt.transpose()).transpose();
-        x += K * y;
-        const ErrMat IKH = I - K * H;
-        P = IKH * P * IKH.transpose() + K * e.R * K.transpose();
-        P = 0.5 * (P + P.transpose());
         ++r.updates;
       } else {
         ++r.rejected;

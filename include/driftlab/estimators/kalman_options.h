@@ -1,13 +1,68 @@
 // Options of the Kalman filter drift estimator (method 1), YAML section `kalman:`.
+//
+// Human units in the YAML and in the field names; KalmanOptions::ErrorModel() and
+// InitialCovariance() convert to SI once. Defaults are for the helicopter-class unit of the
+// paper (drifts of a few deg/h, ARW 0.005 deg/sqrt(h), VRW 0.01 m/s/sqrt(h)).
+//
+//   kalman:
+//     mode: closed_loop            # open_loop (the paper: filter along the free-inertial run)
+//     model: full                  # full | paper (eq. 1)
+//     projection: full             # full | heading_only (the paper's scalar formulas)
+//     accel_bias_states: false     # add horizontal accelerometer biases [bx, by]
+//     propagation_interval_s: 0.1  # longest step of one discretisation of the error model
+//     max_prediction_gap_s: 1.0    # without GNSS, a prediction-only epoch this often
+//     gate_chi2: 13.8              # chi-square gate on the 2-dof NIS (0: no gating)
+//     history_interval_s: 1.0      # spacing of the drift history (0: every epoch)
+//     drift_sigma_deg_per_h: 5.0   # initial 1-sigma of each gyro drift
+//     attitude_sigma_deg: 0.1      # initial 1-sigma of PhiE, PhiN (tilt)
+//     heading_sigma_deg: 0.5       # initial 1-sigma of PhiUP
+//     velocity_sigma_mps: 0.1      # initial 1-sigma of dVE, dVN
+//     accel_bias_sigma_mps2: 0.01  # initial 1-sigma of bx, by
+//     arw_deg_per_sqrt_h: 0.005    # gyro angle random walk (process noise on Phi)
+//     vrw_mps_per_sqrt_h: 0.01     # accelerometer velocity random walk (process noise on dV)
+//     drift_rw_deg_per_h_per_sqrt_h: 0.0       # optional random walk of the drifts
+//     accel_bias_rw_mps2_per_sqrt_h: 0.0       # optional random walk of the accel biases
+//     gnss_sigma_v_mps: 0.0        # > 0: overrides the GNSS velocity sigma of the flight
 #pragma once
 
 #include <string>
 
+#include "driftlab/ins/error_model.h"
 #include "driftlab/io/strict_yaml.h"
 
 namespace driftlab {
 
+enum class KalmanMode { kOpenLoop, kClosedLoop };
+
 struct KalmanOptions {
+  KalmanMode mode = KalmanMode::kClosedLoop;
+  ErrorModelKind model = ErrorModelKind::kFull;
+  DriftProjection projection = DriftProjection::kFull;
+  bool accel_bias_states = false;
+  double propagation_interval_s = 0.1;
+  double max_prediction_gap_s = 1.0;
+  double gate_chi2 = 13.8;  ///< 99.9 % of chi-square with 2 dof; 0 disables
+  double history_interval_s = 1.0;
+
+  double drift_sigma_deg_per_h = 5.0;
+  double attitude_sigma_deg = 0.1;
+  double heading_sigma_deg = 0.5;
+  double velocity_sigma_mps = 0.1;
+  double accel_bias_sigma_mps2 = 0.01;
+
+  double arw_deg_per_sqrt_h = 0.005;
+  double vrw_mps_per_sqrt_h = 0.01;
+  double drift_rw_deg_per_h_per_sqrt_h = 0.0;
+  double accel_bias_rw_mps2_per_sqrt_h = 0.0;
+  double gnss_sigma_v_mps = 0.0;
+
+  /// The error model (SI) these options describe.
+  ErrorModelOptions ErrorModel() const;
+  /// Diagonal prior covariance of the error state (SI), n x n.
+  ErrMat InitialCovariance() const;
+  /// The gate as used by the filter (infinity when disabled).
+  double GateChi2() const;
+
   bool Validate(std::string* why) const;
 };
 

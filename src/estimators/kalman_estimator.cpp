@@ -1,0 +1,122 @@
+#include "driftlab/estimators/kalman_estimator.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "driftlab/core/units.h"
+#include "driftlab/estimators/kalman_track.h"
+#include "driftlab/io/input_error.h"
+
+namespace driftlab {
+namespace {
+
+template <typename... Args>
+std::string Fmt(const char* fmt, Args... args) {
+  char buf[512];
+  std::snprintf(buf, sizeof(buf), fmt, args...);
+  return buf;
+}
+
+}  // namespace
+
+DriftEstimate KalmanEstimator::Run(const Flight& flight) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const KalmanOptions& o = flight.kalman;
+  std::string why;
+  if (!o.Validate(&why)) throw InputError(flight.config_path, "kalman: " + why);
+  if (flight.imu.empty())
+    throw InputError(flight.config_path, "kalman: the flight has no IMU data");
+
+  const bool closed = o.mode == KalmanMode::kClosedLoop;
+  const KalmanTrack tr =
+      closed ? RunKalmanClosedLoop(flight, o, smooth_) : RunKalmanOpenLoop(flight, o, smooth_);
+
+  DriftEstimate e;
+  e.method = name();
+  const std::vector<Vec3>& d = smooth_ ? tr.drift_smooth_b : tr.drift_b;
+  const std::vector<Vec3>& s = smooth_ ? tr.sigma_smooth_b : tr.sigma_b;
+  const size_t N = tr.t_ns.size();
+  const TimeNs step_ns = SecondsToNs(o.history_interval_s);
+  TimeNs next_ns = tr.t_ns.empty() ? 0 : tr.t_ns.front();
+  for (size_t k = 0; k < N; ++k) {
+    if (tr.t_ns[k] < next_ns && k + 1 < N) continue;
+    DriftHistorySample h;
+    h.t_ns = tr.t_ns[k];
+    h.drift_b = d[k];
+    h.sigma_b = s[k];
+    e.history.push_back(h);
+    next_ns = tr.t_ns[k] + step_ns;
+  }
+  if (N > 0) {
+    e.drift_b = d.back();
+    e.sigma_b = s.back();
+  }
+
+  EstimatorDiagnostics& dg = e.diagnostics;
+  dg.gnss_epochs = tr.gnss_epochs;
+  dg.updates = tr.updates;
+  dg.rejected = tr.rejected;
+  dg.innovations = tr.innovations;
+  double nis_sum = 0.0;
+  long nis_n = 0;
+  for (const InnovationSample& in : tr.innovations)
+    if (in.used) {
+      nis_sum += in.nis;
+      ++nis_n;
+    }
+  const double nis_mean = nis_n > 0 ? nis_sum / nis_n : kNaN;
+  long predictions = 0;
+  for (bool m : tr.has_measurement) predictions += m ? 0 : 1;
+  // Transient: the time after which the filtered estimate stays within 2 final sigmas of its
+  // final value (the paper reports 10-20 min).
+  std::vector<DriftHistorySample> filt;
+  filt.reserve(e.history.size());
+  for (size_t k = 0; k < N; ++k) {
+    DriftHistorySample h;
+    h.t_ns = tr.t_ns[k];
+    h.drift_b = tr.drift_b[k];
+    filt.push_back(h);
+  }
+  const Vec3 final_f = N > 0 ? tr.drift_b.back() : Vec3::Constant(kNaN);
+  const Vec3 sigma_f = N > 0 ? tr.sigma_b.back() : Vec3::Constant(kNaN);
+  const Vec3 settle_s = SettlingTimeS(filt, final_f, 2.0 * sigma_f);
+
+  dg.figures = {{"closed_loop", closed ? 1.0 : 0.0},
+                {"states", static_cast<double>(tr.P_final.rows())},
+                {"epochs", static_cast<double>(N)},
+                {"prediction_epochs", static_cast<double>(predictions)},
+                {"nis_mean", nis_mean},
+                {"max_abs_mismatch_mps", tr.max_abs_mismatch_mps},
+                {"transient_x_s", settle_s.x()},
+                {"transient_y_s", settle_s.y()},
+                {"transient_z_s", settle_s.z()}};
+  if (!closed && tr.max_abs_mismatch_mps > 5.0)
+    dg.notes.push_back(
+        Fmt("open loop: the free-inertial velocity error reached %.1f m/s; the linearisation is "
+            "strained (mode: closed_loop keeps it small)",
+            tr.max_abs_mismatch_mps));
+  if (tr.rejected > 0)
+    dg.notes.push_back(
+        Fmt("%ld of %ld GNSS epochs rejected by the chi-square gate", tr.rejected, tr.gnss_epochs));
+  if (smooth_)
+    dg.notes.push_back(
+        "kalman_rts: RTS-smoothed history; with constant drifts it is flat at the final "
+        "filtered value");
+
+  const Vec3 dh = e.drift_b * units::kRadPerSecToDegPerHour;
+  const Vec3 sh = e.sigma_b * units::kRadPerSecToDegPerHour;
+  e.summary = std::string(closed ? "closed-loop" : "open-loop") + " Kalman filter" +
+              (smooth_ ? " + RTS" : "") + ", " + std::to_string(tr.P_final.rows()) + " states, " +
+              std::to_string(tr.updates) + "/" + std::to_string(tr.gnss_epochs) +
+              " GNSS epochs used\n" + Fmt("drift x %.4f +/- %.4f deg/h", dh.x(), sh.x()) +
+              Fmt(", y %.4f +/- %.4f deg/h", dh.y(), sh.y()) +
+              Fmt(", z %.4f +/- %.4f deg/h\n", dh.z(), sh.z()) +
+              Fmt("transient (within 2 sigma of final): x %.0f s, y %.0f s, z %.0f s", settle_s.x(),
+                  settle_s.y(), settle_s.z()) +
+              Fmt("; mean NIS %.2f (2 expected)", nis_mean);
+  e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return e;
+}
+
+}  // namespace driftlab
