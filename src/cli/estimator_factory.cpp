@@ -1,5 +1,6 @@
 #include "estimator_factory.h"
 
+#include "driftlab/estimators/kalman_estimator.h"
 #include "driftlab/io/input_error.h"
 
 namespace driftlab::cli {
@@ -11,8 +12,8 @@ const std::vector<std::string>& KnownMethods() {
 }
 
 std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method) {
-  // KALMAN_FACTORY
-  // KALMAN_RTS_FACTORY
+  if (method == "kalman") return std::make_unique<KalmanEstimator>(/*smooth=*/false);
+  if (method == "kalman_rts") return std::make_unique<KalmanEstimator>(/*smooth=*/true);
   // COMPENSATION_FACTORY
   // SMOOTHER_FACTORY
   std::string known;
