@@ -55,6 +55,7 @@ if(TARGET driftlab_solvers)
   target_compile_definitions(driftlab PRIVATE DRIFTLAB_HAVE_SOLVERS=1)
 endif()
 target_compile_options(driftlab PRIVATE ${DRIFTLAB_WARNINGS})
+target_compile_definitions(driftlab PRIVATE DRIFTLAB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(DRIFTLAB_BUILD_TESTS)
   enable_testing()

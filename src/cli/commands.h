@@ -9,5 +9,7 @@ namespace driftlab::cli {
 void AddSimulateCommand(CLI::App& app);
 void AddInsCommand(CLI::App& app);
 void AddEstimateCommand(CLI::App& app);
+void AddCompareCommand(CLI::App& app);
+void AddBatchCommand(CLI::App& app);
 
 }  // namespace driftlab::cli

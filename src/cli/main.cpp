@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   driftlab::cli::AddSimulateCommand(app);
   driftlab::cli::AddInsCommand(app);
   driftlab::cli::AddEstimateCommand(app);
+  driftlab::cli::AddCompareCommand(app);
+  driftlab::cli::AddBatchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -139,6 +139,21 @@ Flight LoadFlight(const std::string& yaml_path) {
     LoadSmootherOptions(s, &f.smoother);
     if (!f.smoother.Validate(&why)) s.Error("", why);
   }
+  {
+    YamlMap c = top.Child("compare");
+    if (c.Get("methods", &f.compare.methods)) {
+      const std::vector<std::string> known = {"kalman", "kalman_rts", "compensation", "smoother"};
+      for (const std::string& m : f.compare.methods)
+        if (std::find(known.begin(), known.end(), m) == known.end())
+          c.Error("methods",
+                  "unknown method '" + m + "' (expected kalman|kalman_rts|compensation|smoother)");
+      if (f.compare.methods.empty()) c.Error("methods", "expected at least one method");
+    }
+    c.Get("transient_band_deg_per_h", &f.compare.transient_band_deg_per_h);
+    if (!(f.compare.transient_band_deg_per_h > 0.0))
+      c.Error("transient_band_deg_per_h", "expected > 0");
+    c.CheckUnknown();
+  }
   top.CheckUnknown();
 
   // Files exist?

@@ -150,6 +150,25 @@ bool YamlMap::Get(const std::string& key, std::vector<double>* out) {
   return true;
 }
 
+bool YamlMap::Get(const std::string& key, std::vector<std::string>* out) {
+  YAML::Node n = Lookup(key);
+  if (!n.IsDefined() || n.IsNull()) return false;
+  if (!n.IsSequence()) {
+    errors_->Add(n, KeyPath(key), "expected a list of strings, got " + Describe(n));
+    return false;
+  }
+  std::vector<std::string> v;
+  for (const auto& e : n) {
+    if (!e.IsScalar()) {
+      errors_->Add(e, KeyPath(key), "expected a string in the list, got " + Describe(e));
+      return false;
+    }
+    v.push_back(e.Scalar());
+  }
+  *out = v;
+  return true;
+}
+
 bool YamlMap::Get(const std::string& key, Vec3* out) {
   std::vector<double> v;
   YAML::Node n = node_.IsMap() ? node_[key] : YAML::Node();

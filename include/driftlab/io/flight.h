@@ -31,6 +31,14 @@ struct InsOptions {
   bool Validate(std::string* why) const;
 };
 
+/// What `compare` runs and how it scores (YAML section `compare:`).
+struct CompareOptions {
+  std::vector<std::string> methods = {"kalman", "compensation", "smoother"};
+  /// The transient ends when the estimate stays within max(2 sigma_final, this) of its
+  /// reference (the truth where known, else its own final value), deg/h.
+  double transient_band_deg_per_h = 0.1;
+};
+
 /// A reference series logged by the vehicle itself (e.g. the onboard EKF's gyro bias):
 /// not truth, shown beside the estimates.
 struct OnboardGyroBias {
@@ -52,6 +60,7 @@ struct Flight {
   KalmanOptions kalman;
   CompensationOptions compensation;
   SmootherOptions smoother;
+  CompareOptions compare;
   std::optional<OnboardGyroBias> onboard_gyro_bias;
 
   double DurationS() const { return imu.empty() ? 0.0 : DtSeconds(initial.t_ns, imu.back().t_ns); }

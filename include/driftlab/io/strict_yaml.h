@@ -40,6 +40,7 @@ class YamlMap {
   bool Get(const std::string& key, std::string* out);
   bool Get(const std::string& key, Vec3* out);
   bool Get(const std::string& key, std::vector<double>* out);
+  bool Get(const std::string& key, std::vector<std::string>* out);
   /// One of `allowed`.
   bool GetEnum(const std::string& key, const std::vector<std::string>& allowed, std::string* out);
   /// Required versions record "missing required key" when absent.

@@ -1,0 +1,48 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "commands.h"
+#include "compare_outputs.h"
+#include "driftlab/harness/compare.h"
+#include "driftlab/io/flight_loader.h"
+#include "driftlab/io/input_error.h"
+#include "driftlab/io/output_dir.h"
+
+namespace driftlab::cli {
+
+void AddCompareCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "compare", "Run every method on one flight, apply each estimate, and report before/after");
+  struct Args {
+    std::string flight, out;
+    std::vector<std::string> methods;
+    bool no_figures = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("FLIGHT", args->flight, "flight YAML")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "output folder")->required();
+  cmd->add_option("--methods", args->methods,
+                  "comma-separated methods (default: the flight's compare.methods, else "
+                  "kalman,compensation,smoother)")
+      ->delimiter(',');
+  cmd->add_flag("--no-figures", args->no_figures, "skip the PNG figures and report.html");
+  cmd->callback([args]() {
+    Flight flight = io::LoadFlight(args->flight);
+    if (!args->methods.empty()) flight.compare.methods = args->methods;
+    io::OutputDir dir(args->out);
+    const CompareOutputs out = RunAndWriteComparison(flight, dir.temp_path(), !args->no_figures,
+                                                     /*progress=*/true);
+    dir.Commit();
+    std::printf("%s", out.table.c_str());
+    if (!out.figures_note.empty()) std::printf("figures skipped: %s\n", out.figures_note.c_str());
+    std::printf(
+        "results in %s/ (summary.json, report.html, drift_<method>.csv, "
+        "velocity_error.csv, *.png, config.yaml)\n",
+        args->out.c_str());
+  });
+}
+
+}  // namespace driftlab::cli

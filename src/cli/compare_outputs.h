@@ -1,0 +1,37 @@
+// Runs the comparison of one flight and writes its folder (shared by `compare` and `batch`).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "driftlab/io/flight.h"
+#include "summary_json.h"
+
+namespace driftlab::cli {
+
+/// One row of batch's results.csv.
+struct ResultRow {
+  std::string flight, method;
+  Vec3 drift_deg_per_h, sigma_deg_per_h, error_deg_per_h;  // NaN where absent
+  double rms_e_before_mps, rms_n_before_mps, rms_e_after_mps, rms_n_after_mps;
+  double transient_s, wall_s;
+};
+
+struct CompareOutputs {
+  Json summary;
+  std::string table;         ///< the one-screen table
+  std::string figures_note;  ///< why figures were skipped ("" if drawn or not asked for)
+  std::vector<ResultRow> rows;
+};
+
+/// Run every method of flight.compare.methods and write summary.json, drift_<method>.csv,
+/// velocity_error.csv, config.yaml and (if figures) the PNGs and report.html into dir.
+/// progress: step lines on stderr.
+CompareOutputs RunAndWriteComparison(const Flight& flight, const std::string& dir, bool figures,
+                                     bool progress);
+
+/// The header and rows of results.csv.
+std::string ResultsCsvHeader();
+std::string ResultsCsvRow(const ResultRow& r);
+
+}  // namespace driftlab::cli
