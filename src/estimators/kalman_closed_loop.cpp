@@ -130,6 +130,8 @@ class ClosedLoopFilter : public InsObserver {
     tr.has_measurement.push_back(g != nullptr);
     tr.drift_b.push_back(drift_total_b_);
     tr.sigma_b.push_back(P_.diagonal().segment<3>(kDriftX).cwiseSqrt());
+    tr.sigma_dv_mps.push_back(P_.diagonal().segment<2>(kDVE).cwiseSqrt());
+    tr.sigma_phi_rad.push_back(P_.diagonal().segment<3>(kPhiE).cwiseSqrt());
     last_epoch_ns_ = t_ns;
   }
 

@@ -67,7 +67,11 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
     }
   const double nis_mean = nis_n > 0 ? nis_sum / nis_n : kNaN;
   long predictions = 0;
-  for (bool m : tr.has_measurement) predictions += m ? 0 : 1;
+  double max_sigma_dv = 0.0;
+  for (size_t k = 0; k < N; ++k) {
+    predictions += tr.has_measurement[k] ? 0 : 1;
+    max_sigma_dv = std::max(max_sigma_dv, tr.sigma_dv_mps[k].maxCoeff());
+  }
   // Transient: the time after which the filtered estimate stays within 2 final sigmas of its
   // final value (the paper reports 10-20 min).
   std::vector<DriftHistorySample> filt;
@@ -88,6 +92,7 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
                 {"prediction_epochs", static_cast<double>(predictions)},
                 {"nis_mean", nis_mean},
                 {"max_abs_mismatch_mps", tr.max_abs_mismatch_mps},
+                {"max_sigma_dv_mps", max_sigma_dv},
                 {"transient_x_s", settle_s.x()},
                 {"transient_y_s", settle_s.y()},
                 {"transient_z_s", settle_s.z()}};

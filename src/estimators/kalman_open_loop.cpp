@@ -40,6 +40,8 @@ KalmanTrack RunKalmanOpenLoop(const Flight& flight, const KalmanOptions& o, bool
     }
     tr.drift_b.push_back(r.x_filt[k].segment<3>(kDriftX));
     tr.sigma_b.push_back(r.P_filt[k].diagonal().segment<3>(kDriftX).cwiseSqrt());
+    tr.sigma_dv_mps.push_back(r.P_filt[k].diagonal().segment<2>(kDVE).cwiseSqrt());
+    tr.sigma_phi_rad.push_back(r.P_filt[k].diagonal().segment<3>(kPhiE).cwiseSqrt());
     if (smooth) {
       tr.drift_smooth_b.push_back(r.x_smooth[k].segment<3>(kDriftX));
       tr.sigma_smooth_b.push_back(r.P_smooth[k].diagonal().segment<3>(kDriftX).cwiseSqrt());

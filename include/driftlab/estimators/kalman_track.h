@@ -38,6 +38,8 @@ struct KalmanTrack {
   std::vector<bool> has_measurement;
   std::vector<Vec3> drift_b, sigma_b;                // filtered, rad/s
   std::vector<Vec3> drift_smooth_b, sigma_smooth_b;  // smoothed (empty without smoothing)
+  std::vector<Eigen::Vector2d> sigma_dv_mps;         // filtered 1-sigma of dVE, dVN
+  std::vector<Vec3> sigma_phi_rad;                   // filtered 1-sigma of PhiE, PhiN, PhiUP
   std::vector<InnovationSample> innovations;
   long gnss_epochs = 0, updates = 0, rejected = 0;
   ErrVec x_final;  ///< final error state (open loop: the estimate; closed loop: pre-reset)
