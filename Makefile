@@ -7,12 +7,16 @@ JOBS ?= 2
 DEMO_FLIGHT ?= configs/heli_demo_30min.yaml
 DEMO_OUT ?= out/demo
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps test-deps configure build test demo bench clean
 
 all: build
 
 deps:
 	@tools/install_deps.sh
+
+# The tests also render report.html in a real browser (Debian's chromium).
+test-deps:
+	@tools/install_deps.sh --with-browser
 
 configure: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
@@ -20,12 +24,12 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-test: build
+test: test-deps build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 demo: build
-	@$(BUILD)/driftlab ins $(DEMO_FLIGHT) --out $(DEMO_OUT)
-	@echo "demo: results in $(DEMO_OUT)/"
+	@$(BUILD)/driftlab compare $(DEMO_FLIGHT) --out $(DEMO_OUT)
+	@echo "demo: open $(DEMO_OUT)/report.html (table, figures); numbers in $(DEMO_OUT)/summary.json"
 
 bench: build
 	@$(BUILD)/bench/driftlab_bench
