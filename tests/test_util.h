@@ -1,6 +1,8 @@
 // Shared helpers for the tests: paths, scenarios, error metrics.
 #pragma once
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "driftlab/core/earth.h"
@@ -11,6 +13,13 @@ namespace driftlab::test {
 
 inline std::string SourcePath(const std::string& rel) {
   return std::string(DRIFTLAB_SOURCE_DIR) + "/" + rel;
+}
+
+inline std::string ReadFileText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 inline sim::Scenario HeliScenario() {

@@ -28,6 +28,7 @@ void AddEstimateCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->callback([args]() {
     const Flight flight = io::LoadFlight(args->flight);
+    for (const std::string& w : flight.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     std::vector<std::string> methods = {args->method};
     if (args->smooth) {
       if (args->method != "kalman") throw InputError("--smooth", "only applies to --method kalman");

@@ -31,6 +31,7 @@ void AddInsCommand(CLI::App& app) {
   cmd->callback([args]() {
     const auto t0 = std::chrono::steady_clock::now();
     const Flight flight = io::LoadFlight(args->flight);
+    for (const std::string& w : flight.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     const auto t1 = std::chrono::steady_clock::now();
     Vec3 drift_b = Vec3::Zero();
     if (!args->drift.empty()) {

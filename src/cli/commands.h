@@ -11,5 +11,6 @@ void AddInsCommand(CLI::App& app);
 void AddEstimateCommand(CLI::App& app);
 void AddCompareCommand(CLI::App& app);
 void AddBatchCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
 
 }  // namespace driftlab::cli

@@ -117,6 +117,8 @@ CompareOutputs RunAndWriteComparison(const Flight& flight, const std::string& di
       std::fprintf(stderr, "compare %s: [%d/%d] %s\n", flight.name.c_str(), i, n, step.c_str());
     };
   }
+  if (progress)
+    for (const std::string& w : flight.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   const ComparisonResult r = RunComparison(flight, estimators, fn);
 
   CompareOutputs out;
@@ -146,6 +148,7 @@ CompareOutputs RunAndWriteComparison(const Flight& flight, const std::string& di
     WriteOnboardBias(dir + "/onboard_gyro_bias.csv", ob, flight.initial.t_ns,
                      flight.imu.back().t_ns);
   }
+  if (!flight.warnings.empty()) j["warnings"] = flight.warnings;
   j["wall_s"] = r.wall_s;
   WriteVelocityErrors(dir + "/velocity_error.csv", r);
   WriteEffectiveConfig(dir + "/config.yaml", flight);

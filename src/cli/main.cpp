@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   driftlab::cli::AddEstimateCommand(app);
   driftlab::cli::AddCompareCommand(app);
   driftlab::cli::AddBatchCommand(app);
+  driftlab::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -56,6 +56,10 @@ Flight LoadFlight(const std::string& yaml_path) {
   imu.GetEnum("format", {"increments", "rates", "inertialnav_x8", "umn_thor"}, &imu_opt.format);
   imu.GetEnum("axes", {"rfu", "frd", "flu"}, &imu_opt.axes);
   imu.Get("max_gap_s", &imu_opt.max_gap_s);
+  std::string on_gap = "error";
+  imu.GetEnum("on_gap", {"error", "split"}, &on_gap);
+  imu_opt.allow_gaps = on_gap == "split";
+  if (!(imu_opt.max_gap_s > 0.0)) imu.Error("max_gap_s", "expected > 0");
   if (!top.Has("imu")) top.Error("imu", "missing required section");
   imu.CheckUnknown();
 
@@ -196,7 +200,22 @@ Flight LoadFlight(const std::string& yaml_path) {
   auto first_after = std::upper_bound(log.samples.begin(), log.samples.end(), t0_req + tol,
                                       [](TimeNs t, const ImuSample& s) { return t < s.t_ns; });
   if (first_after != log.samples.begin()) t0 = std::prev(first_after)->t_ns;
-  const TimeNs t_end = std::isfinite(end_t_s) ? SecondsToNs(end_t_s) : log.samples.back().t_ns;
+  TimeNs t_end = std::isfinite(end_t_s) ? SecondsToNs(end_t_s) : log.samples.back().t_ns;
+  for (const ImuLog::Gap& gap : log.gaps)
+    if (gap.from_ns <= t0_req && t0_req < gap.to_ns)
+      throw InputError(imu_file + ":" + std::to_string(gap.line),
+                       "initial.t_s falls inside an IMU gap; start after it");
+  // imu.on_gap: split: keep the part from the initial time up to the first gap after it.
+  for (const ImuLog::Gap& gap : log.gaps) {
+    if (gap.from_ns < t0_req || gap.from_ns >= t_end) continue;
+    f.warnings.push_back(imu_file + ":" + std::to_string(gap.line) + ": IMU gap of " +
+                         std::to_string(DtSeconds(gap.from_ns, gap.to_ns)) +
+                         " s; the flight is split there and only the part up to " +
+                         std::to_string(NsToSeconds(gap.from_ns)) +
+                         " s is used (imu.on_gap: split)");
+    t_end = gap.from_ns;
+    break;
+  }
   for (auto it = first_after; it != log.samples.end() && it->t_ns <= t_end; ++it)
     f.imu.push_back(*it);
   if (f.imu.size() < 2)

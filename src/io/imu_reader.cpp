@@ -126,7 +126,9 @@ ImuLog ReadImu(const std::string& path, const ImuReadOptions& o) {
       if (t < t_prev)
         r.Fail("time goes backwards: t=" + Fmt(t) + " s after " + Fmt(t_prev) +
                " s (expected strictly increasing time)");
-      if (t - t_prev > o.max_gap_s)
+      if (t - t_prev > o.max_gap_s && o.allow_gaps) {
+        log.gaps.push_back({SecondsToNs(t_prev), SecondsToNs(t), r.line()});
+      } else if (t - t_prev > o.max_gap_s)
         r.Fail("gap of " + Fmt(t - t_prev) +
                " s between IMU samples (limit imu.max_gap_s = " + Fmt(o.max_gap_s) + " s)");
     }
@@ -142,6 +144,8 @@ ImuLog ReadImu(const std::string& path, const ImuReadOptions& o) {
              Fmt(kMaxSpecificForceMps2) + " m/s^2)");
     if (!have_prev) {
       log.t_start_ns = SecondsToNs(t);  // the first row only opens the first interval
+    } else if (!log.gaps.empty() && log.gaps.back().to_ns == SecondsToNs(t)) {
+      // The row after a gap only opens the next interval: no increment spans the gap.
     } else {
       ImuSample s;
       s.t_ns = SecondsToNs(t);

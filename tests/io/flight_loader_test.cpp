@@ -129,6 +129,30 @@ TEST_F(FlightLoaderTest, GnssWithoutOverlapIsAnError) {
   EXPECT_NE(msg.find("GNSS has no overlap with the IMU time span"), std::string::npos) << msg;
 }
 
+TEST_F(FlightLoaderTest, AnImuGapIsAnErrorOrASplitWithAWarning) {
+  const std::string corpus = test::SourcePath("tests/data/bad_input");
+  std::string y = test::ReadFileText(corpus + "/imu_gap/flight.yaml");
+  const std::string dir = corpus + "/imu_gap/";
+  auto at = [&](std::string text) {
+    // Paths of the corpus case, read from here.
+    size_t p;
+    while ((p = text.find("file: ")) != std::string::npos && text.compare(p + 6, 1, "/") != 0)
+      text.replace(p, 6, "file:@" + dir);
+    for (size_t q; (q = text.find("file:@")) != std::string::npos;) text.replace(q, 6, "file: ");
+    return text;
+  };
+  EXPECT_NE(ErrorOf(at(y)).find("imu.csv:251: gap of 3.1 s"), std::string::npos) << ErrorOf(at(y));
+  std::string split = y;
+  split.replace(split.find("axes: rfu}"), 10, "axes: rfu, on_gap: split}");
+  const Flight f = LoadFlight(WriteYaml(at(split)));
+  ASSERT_EQ(f.warnings.size(), 1u);
+  EXPECT_NE(f.warnings[0].find("imu.csv:251: IMU gap of 3.1"), std::string::npos) << f.warnings[0];
+  EXPECT_NEAR(NsToSeconds(f.imu.back().t_ns), 24.8,
+              1e-9);  // the last row before the 24.8-27.9 s gap
+  for (size_t k = 1; k < f.imu.size(); ++k) EXPECT_LE(f.imu[k].t_ns - f.imu[k - 1].t_ns, 100000000);
+  for (const GnssSample& g : f.gnss) EXPECT_LE(g.t_ns, f.imu.back().t_ns);
+}
+
 TEST_F(FlightLoaderTest, BundledRealFlightConfigsLoad) {
   for (const char* c : {"configs/inertialnav_x8_testlog2.yaml", "configs/umn_thor_flight75.yaml"}) {
     const Flight f = LoadFlight(test::SourcePath(c));

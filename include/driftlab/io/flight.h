@@ -62,6 +62,8 @@ struct Flight {
   SmootherOptions smoother;
   CompareOptions compare;
   std::optional<OnboardGyroBias> onboard_gyro_bias;
+  /// What the loader changed or doubted (e.g. a flight split at an IMU gap), for the user.
+  std::vector<std::string> warnings;
 
   double DurationS() const { return imu.empty() ? 0.0 : DtSeconds(initial.t_ns, imu.back().t_ns); }
 };

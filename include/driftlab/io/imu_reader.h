@@ -17,7 +17,8 @@ struct ImuReadOptions {
   std::string axes;
   /// Rotation from the file's (sensor) axes to body RFU applied after `axes` (identity default).
   Mat3 C_b_s = Mat3::Identity();
-  double max_gap_s = 1.0;  ///< a longer step between samples is an error
+  double max_gap_s = 1.0;   ///< a longer step between samples is an error...
+  bool allow_gaps = false;  ///< ...unless allowed: then it is recorded in ImuLog::gaps
 };
 
 inline const char* kImuIncrementsHeader =
@@ -30,6 +31,11 @@ Mat3 AxesToRfu(const std::string& axes);
 struct ImuLog {
   TimeNs t_start_ns = 0;           ///< the first row's time: it only opens the first interval
   std::vector<ImuSample> samples;  ///< increments over (previous t, t], from the second row on
+  struct Gap {
+    TimeNs from_ns, to_ns;
+    long line;  ///< the row after the gap
+  };
+  std::vector<Gap> gaps;  ///< longer than max_gap_s (only with allow_gaps); no sample spans one
 };
 
 /// Read and validate. Throws InputError "file:line: ..." on the first bad row.

@@ -1,0 +1,112 @@
+// driftlab bench: reproducible speed and memory figures on a generated flight.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "commands.h"
+#include "driftlab/harness/compare.h"
+#include "driftlab/ins/free_inertial.h"
+#include "driftlab/io/input_error.h"
+#include "driftlab/sim/simulator.h"
+#include "estimator_factory.h"
+
+namespace driftlab::cli {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point a) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+}
+
+double PeakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // kB on Linux
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "bench",
+      "Print mechanization, estimator and compare speed and peak memory on a generated flight");
+  struct Args {
+    std::string scenario =
+        std::string(DRIFTLAB_SOURCE_DIR) + "/configs/scenarios/heli_moscow_60min.yaml";
+    double hours = 1.0;
+    std::vector<std::string> methods = {"kalman", "kalman_rts", "compensation", "smoother"};
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--scenario", args->scenario, "scenario YAML (repeated to fill --hours)")
+      ->capture_default_str();
+  cmd->add_option("--hours", args->hours, "flight length in hours")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 24.0));
+  cmd->add_option("--methods", args->methods, "methods to time")->delimiter(',');
+  cmd->callback([args]() {
+    sim::Scenario sc = sim::LoadScenario(args->scenario);
+    // Repeat the profile's segments until the flight is long enough, then cut the last leg.
+    const double one = sc.profile.DurationS();
+    const auto segments = sc.profile.segments;
+    while (sc.profile.DurationS() < args->hours * 3600.0 - 1e-6)
+      sc.profile.segments.insert(sc.profile.segments.end(), segments.begin(), segments.end());
+    while (sc.profile.DurationS() > args->hours * 3600.0 + 1e-6 && sc.profile.segments.size() > 1) {
+      auto& last = sc.profile.segments.back();
+      const double excess = sc.profile.DurationS() - args->hours * 3600.0;
+      if (last.type == sim::Segment::Type::kStraight && last.duration_s > excess + 1.0) {
+        last.duration_s -= excess;
+        break;
+      }
+      sc.profile.segments.pop_back();
+    }
+    (void)one;
+    std::fprintf(stderr, "bench: simulating %.2f h of %s at %.0f Hz IMU...\n",
+                 sc.profile.DurationS() / 3600.0, sc.name.c_str(), sc.imu.rate_hz);
+    auto t = std::chrono::steady_clock::now();
+    const sim::SimOutput sim = sim::Simulate(sc, {});
+    const double t_sim = Seconds(t);
+    Flight flight = sim::ToFlight(sim);
+    const double hours = flight.DurationS() / 3600.0;
+
+    std::printf(
+        "driftlab bench: %s, %.2f flight-hours, %zu IMU samples (%.0f Hz), %zu GNSS epochs\n",
+        sc.name.c_str(), hours, flight.imu.size(), sc.imu.rate_hz, flight.gnss.size());
+    std::printf("  %-34s %10.3f s\n", "simulate", t_sim);
+    t = std::chrono::steady_clock::now();
+    const FreeInertialResult fi = RunFreeInertial(flight, Vec3::Zero(), false);
+    const double t_mech = Seconds(t);
+    std::printf("  %-34s %10.3f s   %.2f M samples/s  (%.4f s per flight-hour)\n",
+                "free-inertial run (mechanization)", t_mech, flight.imu.size() / t_mech / 1e6,
+                t_mech / hours);
+    (void)fi;
+    std::vector<std::unique_ptr<DriftEstimator>> estimators;
+    for (const std::string& m : args->methods) {
+      std::unique_ptr<DriftEstimator> e;
+      try {
+        e = MakeEstimator(m);
+      } catch (const InputError&) {
+        std::printf("  %-34s %10s\n", m.c_str(), "not built");
+        continue;
+      }
+      t = std::chrono::steady_clock::now();
+      const DriftEstimate d = e->Run(flight);
+      const double s = Seconds(t);
+      std::printf("  %-34s %10.3f s   (%.3f s per flight-hour, %.0fx real time)\n",
+                  ("estimate " + m).c_str(), s, s / hours, hours * 3600.0 / s);
+      (void)d;
+      estimators.push_back(std::move(e));
+    }
+    t = std::chrono::steady_clock::now();
+    flight.compare.methods.clear();
+    const ComparisonResult r = RunComparison(flight, estimators);
+    const double t_cmp = Seconds(t);
+    std::printf("  %-34s %10.3f s   (%.3f s per flight-hour, %.0fx real time)\n",
+                "compare (all of the above + re-runs)", t_cmp, t_cmp / hours,
+                hours * 3600.0 / t_cmp);
+    std::printf("  %-34s %10.1f MB\n", "peak resident memory", PeakRssMb());
+    (void)r;
+  });
+}
+
+}  // namespace driftlab::cli
