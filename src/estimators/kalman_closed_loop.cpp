@@ -61,6 +61,7 @@ class ClosedLoopFilter : public InsObserver {
     KalmanTrack& tr = *out_;
     tr.x_final = x_filt_last_;
     tr.P_final = P_;
+    if (n_ == kMaxStates) tr.accel_bias_b = accel_bias_total_b_;
     if (!smooth_ || x_filt_.empty()) return;
     std::vector<const ErrMat*> A(A_.size()), Qd(Qd_.size());
     for (size_t k = 0; k < A_.size(); ++k) {

@@ -96,6 +96,14 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
                 {"transient_x_s", settle_s.x()},
                 {"transient_y_s", settle_s.y()},
                 {"transient_z_s", settle_s.z()}};
+  if (o.accel_bias_states) {
+    dg.figures.push_back({"accel_bias_x_mps2", tr.accel_bias_b.x()});
+    dg.figures.push_back({"accel_bias_y_mps2", tr.accel_bias_b.y()});
+    dg.figures.push_back(
+        {"accel_bias_sigma_x_mps2", std::sqrt(tr.P_final(kAccelBiasX, kAccelBiasX))});
+    dg.figures.push_back(
+        {"accel_bias_sigma_y_mps2", std::sqrt(tr.P_final(kAccelBiasY, kAccelBiasY))});
+  }
   if (!closed && tr.max_abs_mismatch_mps > 5.0)
     dg.notes.push_back(
         Fmt("open loop: the free-inertial velocity error reached %.1f m/s; the linearisation is "

@@ -53,6 +53,8 @@ KalmanTrack RunKalmanOpenLoop(const Flight& flight, const KalmanOptions& o, bool
   if (N > 0) {
     tr.x_final = r.x_filt.back();
     tr.P_final = r.P_filt.back();
+    if (n == kMaxStates)
+      tr.accel_bias_b = Vec3(tr.x_final(kAccelBiasX), tr.x_final(kAccelBiasY), 0.0);
   } else {
     tr.x_final = ErrVec::Zero(n);
     tr.P_final = o.InitialCovariance();

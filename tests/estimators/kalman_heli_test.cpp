@@ -227,5 +227,32 @@ TEST(KalmanLatency, LatencyCorrectedMeetsTheBoundsUncorrectedIsWorse) {
   EXPECT_GT(std::abs(err_n.z()), 0.3);
 }
 
+// Horizontal accelerometer biases (300 and -200 micro-g) in the data: without the extra states
+// the heading drift absorbs them and is ruined; with accel_bias_states the same model grows to 10
+// states, the bounds hold and the biases are recovered.
+TEST(KalmanAccelBias, ExtraStatesAbsorbTheAccelerometerBias) {
+  sim::Scenario sc = test::HeliScenario();
+  sc.imu.accel_bias_mps2 = Vec3(0.003, -0.002, 0.0);
+  const sim::SimOutput so = sim::Simulate(sc, {});
+  Flight f = sim::ToFlight(so);
+  const DriftEstimate without = KalmanEstimator().Run(f);
+  f.kalman.accel_bias_states = true;
+  const DriftEstimate with = KalmanEstimator().Run(f);
+  const Vec3 err0 = ErrorDegH(without, f);
+  std::printf("accel bias, 8 states: error [%.4f, %.4f, %.4f] deg/h\n", err0.x(), err0.y(),
+              err0.z());
+  EXPECT_GT(err0.cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_EQ(Figure(with, "states"), 10.0);
+  ExpectWithinBounds(with, f, "accel bias, 10 states");
+  const Eigen::Vector2d b(Figure(with, "accel_bias_x_mps2"), Figure(with, "accel_bias_y_mps2"));
+  const Eigen::Vector2d sb(Figure(with, "accel_bias_sigma_x_mps2"),
+                           Figure(with, "accel_bias_sigma_y_mps2"));
+  std::printf("accel bias estimate [%.6f, %.6f] +/- [%.6f, %.6f] m/s^2 (truth [0.003, -0.002])\n",
+              b.x(), b.y(), sb.x(), sb.y());
+  EXPECT_NEAR(b.x(), 0.003, 3.0 * sb.x());
+  EXPECT_NEAR(b.y(), -0.002, 3.0 * sb.y());
+  EXPECT_LT(sb.maxCoeff(), 2e-4);
+}
+
 }  // namespace
 }  // namespace driftlab
