@@ -7,7 +7,11 @@ JOBS ?= 2
 DEMO_FLIGHT ?= configs/heli_demo_30min.yaml
 DEMO_OUT ?= out/demo
 
-.PHONY: all deps test-deps configure build test demo bench clean
+FUZZ_SECONDS ?= 60
+# The sanitizer run skips the slow end-to-end and Monte Carlo tests (they run in `make test`).
+SANITIZE_FILTER ?= -CompareCli.*:*MonteCarlo*:*Nees*:*Seeds*
+
+.PHONY: all deps test-deps configure build test test-sanitize fuzz demo bench clean
 
 all: build
 
@@ -27,6 +31,21 @@ build: configure
 test: test-deps build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer on the fast tests.
+test-sanitize: test-deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDRIFTLAB_SANITIZE=ON \
+	  -DDRIFTLAB_BUILD_BENCH=OFF >/dev/null
+	@cmake --build build-asan -j$(JOBS)
+	@tools/run_sanitized_tests.sh build-asan '$(SANITIZE_FILTER)'
+
+# libFuzzer on the CSV readers and the flight YAML loader, FUZZ_SECONDS per target.
+fuzz:
+	@tools/install_deps.sh --with-fuzz
+	@cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DDRIFTLAB_FUZZ=ON >/dev/null
+	@cmake --build build-fuzz -j$(JOBS) --target csv_fuzzer flight_yaml_fuzzer
+	@tools/run_fuzzers.sh build-fuzz $(FUZZ_SECONDS)
+
 demo: build
 	@$(BUILD)/driftlab compare $(DEMO_FLIGHT) --out $(DEMO_OUT)
 	@echo "demo: open $(DEMO_OUT)/report.html (table, figures); numbers in $(DEMO_OUT)/summary.json"
@@ -35,4 +54,4 @@ bench: build
 	@$(BUILD)/bench/driftlab_bench
 
 clean:
-	@rm -rf $(BUILD) out
+	@rm -rf $(BUILD) build-asan build-fuzz out

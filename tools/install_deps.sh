@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
 # Install the Debian packages driftlab needs, only those that are missing.
-# Usage: tools/install_deps.sh [--with-browser]   (the browser is for the report rendering test)
+# Usage: tools/install_deps.sh [--with-browser] [--with-fuzz]
+#   --with-browser  chromium, for the test that renders report.html
+#   --with-fuzz     clang and its runtime, for the libFuzzer targets
 set -euo pipefail
 
 packages=(cmake make g++ pkg-config
   libeigen3-dev libceres-dev libsuitesparse-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgeographiclib-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib)
-if [[ "${1:-}" == "--with-browser" ]]; then
-  packages+=(chromium)
-fi
+for arg in "$@"; do
+  case "$arg" in
+    --with-browser) packages+=(chromium) ;;
+    --with-fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "install_deps: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -225,3 +225,33 @@ TEST(CompareCli, AFailedRunLeavesNoPartialOutputFolder) {
 
 }  // namespace
 }  // namespace driftlab
+
+namespace driftlab {
+namespace {
+
+TEST(CompareCli, TenHourFlightRunsThroughCompare) {
+  TempDir tmp("cmp_10h");
+  std::string y = test::ReadFile(test::SourcePath("configs/scenarios/heli_moscow_60min.yaml"));
+  y.replace(y.find("rate_hz: 100"), 12, "rate_hz: 10");
+  y.replace(y.find("rate_hz: 10\n  sigma_v_mps"), 11, "rate_hz: 1");
+  const size_t seg = y.find("segments:\n") + 10;
+  const std::string hour = y.substr(seg);
+  for (int h = 1; h < 10; ++h) y += hour;
+  std::ofstream(tmp / "s.yaml") << y;
+  ASSERT_EQ(RunCli("simulate " + (tmp / "s.yaml") + " --out " + (tmp / "f")).exit_code, 0);
+  const auto r =
+      RunCli("compare " + (tmp / "f/flight.yaml") + " --no-figures --out " + (tmp / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Json s = ReadJson(tmp / "out/summary.json");
+  EXPECT_NEAR(s["duration_s"].get<double>(), 36000.0, 1e-6);
+  EXPECT_TRUE(AllFinite(s));
+  for (const char* m : {"kalman", "compensation", "smoother"}) {
+    SCOPED_TRACE(m);
+    const Json& after = s["velocity_error"]["after"][m];
+    EXPECT_LT(after["rms_e_mps"].get<double>(),
+              s["velocity_error"]["before"]["rms_e_mps"].get<double>());
+  }
+}
+
+}  // namespace
+}  // namespace driftlab

@@ -1,0 +1,14 @@
+# UMN Thor flight 75 (10 Oct 2012): 50 Hz MEMS IMU (FRD), 1 Hz GPS NED velocity; airborne
+# about 211-578 s. No independent truth: the figure of merit is how much each correction
+# reduces the free-inertial velocity error. The onboard 15-state EKF's gyro biases are shown
+# beside the estimates as an independent reference (not truth).
+# Initial state at 205 s (on the runway, just before the take-off roll): position and velocity
+# interpolated from the GPS, attitude from the onboard EKF (nav.csv) at that frame.
+name: umn_thor_flight75
+imu: {file: ../datasets/umn-thor-flight75/imu.csv, format: umn_thor, axes: frd}
+gnss: {file: ../datasets/umn-thor-flight75/gps.csv, format: umn_thor, latency_s: 0.0, sigma_v_mps: 0.3}
+onboard_gyro_bias: {file: ../datasets/umn-thor-flight75/nav.csv, format: umn_thor_nav}
+initial: {t_s: 205.0, lat_deg: 45.3285641242, lon_deg: -93.2303928346, h_m: 244.962,
+          v_enu_mps: [0.0243, 0.0649, 0.1686],
+          roll_deg: 0.681, pitch_deg: 8.209, heading_deg: 29.071}
+end_t_s: 585.0
