@@ -74,6 +74,30 @@ class BatchMeans {
   std::vector<double> weights_;
 };
 
+/// Exponentially weighted mean with a warm-up: the plain mean until the samples span tau, then
+/// x += (1 - e^{-dt/tau}) (u - x).
+template <int N>
+class Ewma {
+ public:
+  using V = Eigen::Matrix<double, N, 1>;
+  explicit Ewma(double tau_s) : tau_s_(tau_s) {}
+  void Add(TimeNs t_ns, const V& u) {
+    ++n_;
+    const double k_mean = 1.0 / static_cast<double>(n_);
+    const double k_exp = n_ > 1 ? 1.0 - std::exp(-DtSeconds(t_prev_ns_, t_ns) / tau_s_) : 1.0;
+    x_ += std::max(k_mean, k_exp) * (u - x_);
+    t_prev_ns_ = t_ns;
+  }
+  bool empty() const { return n_ == 0; }
+  const V& value() const { return x_; }
+
+ private:
+  double tau_s_;
+  long n_ = 0;
+  TimeNs t_prev_ns_ = 0;
+  V x_ = V::Zero();
+};
+
 /// Median interval between GNSS epochs, s (0 with fewer than two epochs).
 double MedianGnssIntervalS(const std::vector<GnssSample>& gnss) {
   if (gnss.size() < 2) return 0.0;
@@ -91,7 +115,9 @@ class CompensationLoop : public InsObserver {
       : o_(flight.compensation),
         out_(out),
         detector_(flight.compensation.manoeuvre),
-        batches_(flight.compensation.batch_s) {
+        batches_(flight.compensation.batch_s),
+        hold_raw_b_(flight.compensation.hold_tau_s),
+        hold_f_n_(flight.compensation.hold_tau_s) {
     gravity_mps2_ = earth::NormalGravity(flight.initial.lat_rad, flight.initial.h_m);
     k1_ = o_.k1_per_s;
     k2_ = CompensationK2(k1_, gravity_mps2_);
@@ -113,15 +139,15 @@ class CompensationLoop : public InsObserver {
     const double dt = DtSeconds(t_prev_ns_, s.t_ns);
     t_prev_ns_ = s.t_ns;
 
-    const bool manoeuvre = detector_.Update(s.t_ns, dt, SignalsFrom(ins));
+    const bool manoeuvre = detector_.Update(s.t_ns, dt, SignalsFrom(ins, w_c_n_));
     const bool outage = s.t_ns - t_last_gnss_ns_ > gap_ns_;
     if (outage && !in_outage_) {
       in_outage_ = true;
       ++outages_;
       outage_start_ns_ = t_last_gnss_ns_;
     }
-    if ((manoeuvre || outage) && closed_) Open();
-    if (!closed_) ApplyOpenLoopFeedback(ins);
+    if ((manoeuvre || outage) && closed_) Open(ins);
+    if (!closed_ && o_.open_loop == OpenLoopFeedback::kHold) ApplyHeldFeedback(ins);
   }
 
   void OnGnss(Strapdown& ins, const GnssSample& g, const NavState& at) override {
@@ -141,6 +167,11 @@ class CompensationLoop : public InsObserver {
     out_->diagnostics.innovations.push_back(inn);
     if (detector_.in_manoeuvre()) {
       ++out_->diagnostics.rejected;
+      if (o_.open_loop == OpenLoopFeedback::kK1Zero) {
+        // The paper's K1 = 0 with K2 still running: w_E = -K2 dVN, w_N = K2 dVE, f_c = 0.
+        w_c_n_ = Vec3(-k2_ * dv.y(), k2_ * dv.x(), 0.0);
+        ins.SetFeedback(Vec3::Zero(), w_c_n_);
+      }
       return;
     }
     if (!closed_) {
@@ -153,18 +184,16 @@ class CompensationLoop : public InsObserver {
     const Vec3 f_c_n(-k1_ * dv.x(), -k1_ * dv.y(), 0.0);
     const Vec3 w_c_n(-k2_ * dv.y(), k2_ * dv.x(), 0.0);
     ins.SetFeedback(f_c_n, w_c_n);
+    w_c_n_ = w_c_n;
 
     // The loop's drift estimate: drift_b = P^T w_c_n (x, y; z is not observed).
     const Mat3 P = DriftProjectionMatrix(o_.projection, at.C_n_b());
     const Eigen::Vector2d d_b = (P.transpose() * w_c_n).head<2>();
     raw_b_ = d_b;
     have_raw_ = true;
-    // Low-pass of the estimate, held while the loop is open.
-    const double dt_hold = have_hold_ ? DtSeconds(t_hold_ns_, g.t_ns) : 0.0;
-    const double k = have_hold_ ? 1.0 - std::exp(-dt_hold / o_.hold_tau_s) : 1.0;
-    hold_b_ += k * (d_b - hold_b_);
-    have_hold_ = true;
-    t_hold_ns_ = g.t_ns;
+    // What the loop holds while it is open (kHold).
+    hold_raw_b_.Add(g.t_ns, d_b);
+    hold_f_n_.Add(g.t_ns, f_c_n.head<2>());
 
     if (g.t_ns - t_closed_ns_ >= settle_ns_) {
       sum_b_ += d_b;
@@ -248,19 +277,36 @@ class CompensationLoop : public InsObserver {
     return b;
   }
 
-  void Open() {
+  void Open(Strapdown& ins) {
     closed_ = false;
     batches_.Break();
+    switch (o_.open_loop) {
+      case OpenLoopFeedback::kHold:
+        break;  // ApplyHeldFeedback, every IMU step
+      case OpenLoopFeedback::kZero:
+        w_c_n_.setZero();
+        ins.SetFeedback(Vec3::Zero(), w_c_n_);
+        break;
+      case OpenLoopFeedback::kK1Zero:
+        ins.SetFeedback(Vec3::Zero(), w_c_n_);  // K1 = 0; w_c held until a GNSS epoch
+        break;
+    }
   }
 
-  /// f_c = 0; w_c from the held body estimate rotated with the current attitude, or zero.
-  void ApplyOpenLoopFeedback(Strapdown& ins) {
-    Vec3 w_c_n = Vec3::Zero();
-    if (o_.open_loop_rate == OpenLoopRate::kHoldBody && have_hold_) {
-      const Mat3 P = DriftProjectionMatrix(o_.projection, ins.state().C_n_b());
-      w_c_n = P * Vec3(hold_b_.x(), hold_b_.y(), 0.0);
+  /// kHold: w_c_n = P(C_n_b) d_hold_b with the current attitude, f_c_n = its recent mean.
+  void ApplyHeldFeedback(Strapdown& ins) {
+    if (hold_f_n_.empty()) {
+      ins.SetFeedback(Vec3::Zero(), Vec3::Zero());
+      w_c_n_.setZero();
+      return;
     }
-    ins.SetFeedback(Vec3::Zero(), w_c_n);
+    const Eigen::Vector2d d_b = n_usable_ > 0
+                                    ? Eigen::Vector2d(sum_b_ / static_cast<double>(n_usable_))
+                                    : hold_raw_b_.value();
+    const Mat3 P = DriftProjectionMatrix(o_.projection, ins.state().C_n_b());
+    w_c_n_ = P * Vec3(d_b.x(), d_b.y(), 0.0);
+    const Eigen::Vector2d f = hold_f_n_.value();
+    ins.SetFeedback(Vec3(f.x(), f.y(), 0.0), w_c_n_);
   }
 
   void EmitHistory(TimeNs t_ns) {
@@ -296,11 +342,11 @@ class CompensationLoop : public InsObserver {
   int outages_ = 0;
   TimeNs outage_start_ns_ = 0;
   double outage_s_ = 0.0;
+  Vec3 w_c_n_ = Vec3::Zero();  // the rate feedback in force
   Eigen::Vector2d raw_b_ = Eigen::Vector2d::Zero();
   bool have_raw_ = false;
-  Eigen::Vector2d hold_b_ = Eigen::Vector2d::Zero();
-  bool have_hold_ = false;
-  TimeNs t_hold_ns_ = 0;
+  Ewma<2> hold_raw_b_;  // body-frame estimate, until there is a running mean
+  Ewma<2> hold_f_n_;    // f_c, E and N
   Eigen::Vector2d sum_b_ = Eigen::Vector2d::Zero();
   long n_usable_ = 0;
   double dv_sq_sum_ = 0.0;

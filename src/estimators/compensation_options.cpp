@@ -45,9 +45,14 @@ void LoadCompensationOptions(io::YamlMap& m, CompensationOptions* o) {
     o->projection = s == "heading_only" ? DriftProjection::kHeadingOnly : DriftProjection::kFull;
   m.Get("settle_s", &o->settle_s);
   m.Get("gnss_gap_s", &o->gnss_gap_s);
-  s = o->open_loop_rate == OpenLoopRate::kZero ? "zero" : "hold_body";
-  if (m.GetEnum("open_loop_rate", {"hold_body", "zero"}, &s))
-    o->open_loop_rate = s == "zero" ? OpenLoopRate::kZero : OpenLoopRate::kHoldBody;
+  s = o->open_loop == OpenLoopFeedback::kZero     ? "zero"
+      : o->open_loop == OpenLoopFeedback::kK1Zero ? "k1_zero"
+                                                  : "hold";
+  if (m.GetEnum("open_loop", {"hold", "zero", "k1_zero"}, &s)) {
+    o->open_loop = s == "zero"      ? OpenLoopFeedback::kZero
+                   : s == "k1_zero" ? OpenLoopFeedback::kK1Zero
+                                    : OpenLoopFeedback::kHold;
+  }
   m.Get("hold_tau_s", &o->hold_tau_s);
   m.Get("batch_s", &o->batch_s);
   m.Get("history_rate_hz", &o->history_rate_hz);

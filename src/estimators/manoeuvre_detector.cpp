@@ -8,11 +8,12 @@
 
 namespace driftlab {
 
-ManoeuvreSignals SignalsFrom(const Strapdown& ins) {
+ManoeuvreSignals SignalsFrom(const Strapdown& ins, const Vec3& w_c_n) {
   const NavState& s = ins.state();
   ManoeuvreSignals out;
-  // w_nb_b = w_ib_b - C_b_n w_in_n (w_in_n at the last step's mid-point).
-  out.w_nb_b = ins.w_ib_b() - s.C_n_b().transpose() * ins.w_in_n();
+  // w_nb_b = w_ib_b - C_b_n (w_in_n + w_c_n) (w_in_n at the last step's mid-point): the rate the
+  // attitude update integrates, Strapdown: q_n_b <- Exp(-(w_in_n + w_c_n) dt) q_n_b Exp(phi_b).
+  out.w_nb_b = ins.w_ib_b() - s.C_n_b().transpose() * (ins.w_in_n() + w_c_n);
   // a_n = f_n + g_n - (2 w_ie_n + w_en_n) x v_n; gravity is vertical, so only the Coriolis and
   // transport terms remain in the horizontal part.
   const Vec3 w_ie_n = earth::EarthRateN(s.lat_rad);
@@ -29,12 +30,12 @@ ManoeuvreDetector::ManoeuvreDetector(const ManoeuvreOptions& options)
 
 bool ManoeuvreDetector::Update(TimeNs t_ns, double dt_s, const ManoeuvreSignals& s) {
   if (!o_.enabled) return false;
-  if (!have_ || o_.filter_tau_s <= 0.0) {
+  if (o_.filter_tau_s <= 0.0) {
     w_f_ = s.w_nb_b;
     a_f_ = s.a_h_n;
-    have_ = true;
   } else {
-    // First-order low-pass, exact for a signal held over the step: x += (1 - e^{-dt/tau})(u - x).
+    // First-order low-pass from rest, exact for a signal held over the step:
+    // x += (1 - e^{-dt/tau}) (u - x).
     const double k = 1.0 - std::exp(-std::max(dt_s, 0.0) / o_.filter_tau_s);
     w_f_ += k * (s.w_nb_b - w_f_);
     a_f_ += k * (s.a_h_n - a_f_);

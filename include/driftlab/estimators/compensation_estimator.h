@@ -11,9 +11,10 @@
 // (projection: full) or the level-flight Rz(-H) (projection: heading_only). z is not seen.
 //
 // Between GNSS epochs the last feedback is held. In manoeuvres (ManoeuvreDetector) and GNSS
-// outages the loop opens: f_c = 0 (the paper's K1 = 0) and the rate feedback is replaced by the
-// held body-frame estimate rotated with the attitude (open_loop_rate: hold_body) or by zero;
-// no estimate is produced there (NaN gaps in the history). The final estimate is the mean of
+// outages the loop opens: no new GNSS feedback (the paper's K1 = 0); by default both feedbacks
+// are held at what the loop had settled to, the rate as the body-frame estimate rotated with the
+// attitude (open_loop: hold; also zero and the literal k1_zero, CompensationOptions). No
+// estimate is produced there (NaN gaps in the history). The final estimate is the mean of
 // P^T w_c_n over the closed-loop epochs at least settle_s after the loop last closed, with a
 // batch-means standard error (the samples are strongly correlated).
 #pragma once

@@ -26,14 +26,20 @@ struct ManoeuvreOptions {
   double filter_tau_s = 1.0;
 };
 
-/// What the rate feedback w_c does while the loop is open (manoeuvre or GNSS outage; the
-/// specific-force feedback f_c is zero then).
-enum class OpenLoopRate {
-  /// Keep compensating with the last body-frame drift estimate (low-passed), rotated with the
-  /// current attitude: w_c_n = P(C_n_b) d_hold_b. Default.
-  kHoldBody,
-  /// w_c_n = 0: the platform drifts freely with the full gyro drift.
+/// The feedback while the loop is open (manoeuvre or GNSS outage). See docs/conventions.md for
+/// the numbers behind the default.
+enum class OpenLoopFeedback {
+  /// Hold both feedbacks at what the closed loop had settled to: w_c_n = P(C_n_b) d_hold_b, the
+  /// body-frame estimate (the running mean once there is one) rotated with the current attitude,
+  /// and f_c_n = the recent mean of f_c (it balances the standing tilt Phi = 2 (C d) / K1 that
+  /// the loop keeps, so dropping it would accelerate the INS at g Phi). No new GNSS feedback.
+  kHold,
+  /// f_c = 0 and w_c = 0: the platform drifts with the full gyro drift and the standing tilt.
   kZero,
+  /// The paper's literal reading: K1 = 0 (f_c = 0), the rate feedback w_c = K2 dV keeps running
+  /// on the manoeuvre's GNSS epochs (an undamped loop, s^2 + g K2 = 0, period 89 s at K1 = 0.1);
+  /// in outages the last w_c_n is held.
+  kK1Zero,
 };
 
 /// What the history's drift_b(t) shows.
@@ -58,8 +64,9 @@ struct CompensationOptions {
   /// The loop opens when no GNSS epoch arrived for longer than this, s; 0 = automatic
   /// (3 x the median GNSS interval of the flight).
   double gnss_gap_s = 0.0;
-  OpenLoopRate open_loop_rate = OpenLoopRate::kHoldBody;
-  /// Time constant of the low-pass of the body-frame estimate that is held while open, s.
+  OpenLoopFeedback open_loop = OpenLoopFeedback::kHold;
+  /// Time constant of the exponentially weighted means held while open (f_c always; the body
+  /// estimate until the first usable epoch), s.
   double hold_tau_s = 30.0;
   /// Batch length of the batch-means standard error, s (batches never span a gap).
   double batch_s = 100.0;

@@ -4,14 +4,16 @@
 // good reference for the Schuler loop.
 //
 // Signals, from the mechanization after every IMU step:
-//   turn rate   |w_nb_b|, w_nb_b = w_ib_b - C_n_b^T w_in_n  (the body's rate relative to n:
-//               turns, roll-ins and pull-ups alike), rad/s;
+//   turn rate   |w_nb_b|, w_nb_b = w_ib_b - C_n_b^T (w_in_n + w_c_n): the rate of the computed
+//               attitude relative to n (turns, roll-ins and pull-ups alike), rad/s. With the
+//               loop's rate feedback w_c_n included, the horizontal gyro drift the loop has
+//               already estimated does not read as a turn;
 //   horizontal acceleration |a_h|, a_n = f_n + g_n - (2 w_ie_n + w_en_n) x v_n, its E and N
 //               components, m/s^2.
-// Both vectors are low-passed (first order, filter_tau_s) before their norms are compared with
-// the thresholds. Hysteresis: a manoeuvre starts when either norm exceeds its `on` threshold
-// and ends when both are at or below their `off` thresholds. Settling after a manoeuvre is the
-// compensation estimator's business (it also settles after outages and the start).
+// Both vectors are low-passed (first order, filter_tau_s, starting from rest) before their norms
+// are compared with the thresholds. Hysteresis: a manoeuvre starts when either norm exceeds its
+// `on` threshold and ends when both are at or below their `off` thresholds. Settling after a
+// manoeuvre is the compensation estimator's business (it also settles after outages and the start).
 #pragma once
 
 #include <utility>
@@ -28,8 +30,9 @@ struct ManoeuvreSignals {
   Eigen::Vector2d a_h_n = Eigen::Vector2d::Zero();  ///< [a_E, a_N], m/s^2
 };
 
-/// The detector's inputs from the mechanization's last step.
-ManoeuvreSignals SignalsFrom(const Strapdown& ins);
+/// The detector's inputs from the mechanization's last step; w_c_n is the rate feedback that
+/// was applied over it (zero without a loop).
+ManoeuvreSignals SignalsFrom(const Strapdown& ins, const Vec3& w_c_n);
 
 /// One detected manoeuvre [start_ns, end_ns) (end = the step at which it was declared over).
 struct ManoeuvreInterval {
@@ -56,7 +59,6 @@ class ManoeuvreDetector {
  private:
   ManoeuvreOptions o_;
   double rate_on_, rate_off_;  // rad/s
-  bool have_ = false;
   bool in_manoeuvre_ = false;
   Vec3 w_f_ = Vec3::Zero();
   Eigen::Vector2d a_f_ = Eigen::Vector2d::Zero();
