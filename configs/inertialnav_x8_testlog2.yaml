@@ -9,3 +9,7 @@ initial: {t_s: 255.0, lat_deg: -37.95968802, lon_deg: 144.7647191, h_m: 18.306,
           v_enu_mps: [-0.456, -0.118, -0.126],
           roll_deg: -5.67, pitch_deg: 4.71, heading_deg: 192.24}
 end_t_s: 580.0
+# MEMS-class unit: drifts of thousands of deg/h and a noisy gyro; the closed-loop filter
+# (the default mode) with wide priors.
+kalman: {drift_sigma_deg_per_h: 3000, attitude_sigma_deg: 3, heading_sigma_deg: 10,
+         velocity_sigma_mps: 1.0, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}

@@ -12,3 +12,7 @@ initial: {t_s: 205.0, lat_deg: 45.3285641242, lon_deg: -93.2303928346, h_m: 244.
           v_enu_mps: [0.0243, 0.0649, 0.1686],
           roll_deg: 0.681, pitch_deg: 8.209, heading_deg: 29.071}
 end_t_s: 585.0
+# MEMS-class unit: drifts of thousands of deg/h and a noisy gyro; the closed-loop filter
+# (the default mode) with wide priors.
+kalman: {drift_sigma_deg_per_h: 3000, attitude_sigma_deg: 3, heading_sigma_deg: 10,
+         velocity_sigma_mps: 1.0, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}
