@@ -8,7 +8,7 @@
 //   x_s_k = x_f_k + G_k (x_s_{k+1} - x_p_{k+1})
 //   P_s_k = P_f_k + G_k (P_s_{k+1} - P_p_{k+1}) G_k^T
 // starting from x_s_N = x_f_N, P_s_N = P_f_N. Exact (no tuning); P_p is factorised by Cholesky
-// (LDLT if it is only semi-definite).
+// (LDLT if it is only semi-definite). The state has 8 or 10 states (std::logic_error otherwise).
 #pragma once
 
 #include <vector>
