@@ -253,7 +253,13 @@ class CompensationLoop : public InsObserver {
         "55.75 N)");
     if (n_usable_ == 0)
       d.notes.push_back("no usable epochs (all in manoeuvres, outages or settling): no estimate");
-    else if (batches_.num_batches() < 2)
+    if (manoeuvre_s > 0.5 * flight.DurationS()) {
+      d.notes.push_back(
+          "manoeuvres cover " + Fmt(std::round(100.0 * manoeuvre_s / flight.DurationS())) +
+          " % of the flight. Until the loop has closed the turn-rate signal carries the whole "
+          "gyro drift (MEMS: often above 1 deg/s); for such flights raise "
+          "compensation.manoeuvre thresholds and k1_per_s (standing tilt = 2 drift / K1)");
+    } else if (batches_.num_batches() < 2)
       d.notes.push_back("fewer than two batches: no standard error");
     if (o_.projection == DriftProjection::kHeadingOnly)
       d.notes.push_back("projection heading_only: the paper's level-flight C_n_b = Rz(-H)");
