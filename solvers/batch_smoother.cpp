@@ -144,7 +144,7 @@ void BatchSmoother::SetAttitudeStepDamping(double sigma_rad) {
       PriorResidual<5>::Create(Eigen::Matrix<double, 5, 1>::Zero(), sigma), nullptr, e_.data());
 }
 
-const BatchSolveReport& BatchSmoother::Solve() {
+const BatchSolveReport& BatchSmoother::Solve(int max_iterations) {
   const auto t0 = std::chrono::steady_clock::now();
   ceres::Solver::Options so;
   so.minimizer_type = ceres::TRUST_REGION;
@@ -155,7 +155,9 @@ const BatchSolveReport& BatchSmoother::Solve() {
   so.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   so.initial_trust_region_radius = options_.solver.initial_trust_region_radius;
   so.max_trust_region_radius = std::max(1e16, options_.solver.initial_trust_region_radius);
-  so.max_num_iterations = options_.solver.max_num_iterations;
+  so.max_num_iterations = max_iterations > 0
+                              ? std::min(max_iterations, options_.solver.max_num_iterations)
+                              : options_.solver.max_num_iterations;
   so.function_tolerance = options_.solver.function_tolerance;
   so.gradient_tolerance = options_.solver.gradient_tolerance;
   so.parameter_tolerance = options_.solver.parameter_tolerance;
@@ -173,6 +175,7 @@ const BatchSolveReport& BatchSmoother::Solve() {
   report_.initial_cost = summary.initial_cost;
   report_.final_cost = summary.final_cost;
   report_.ceres_message = summary.message;
+  report_.ceres_report = summary.FullReport();
 
   // States along the flight.
   const LinearizedFlight& lin = *lin_;

@@ -205,26 +205,38 @@ DriftObservability AnalyseDriftObservability(const Eigen::Matrix3d& info,
                 ex.max_horizontal_accel_mps2, ex.accelerating_s, kAccelThresholdMps2);
   L.push_back(buf);
 
+  // Why: one explanation for each kind of direction that is not well determined.
   const bool manoeuvres = ex.turns > 0 || ex.accelerating_s > 30.0;
-  const bool weakest_vertical = std::abs(weakest.axis_b.z()) > 0.7;
-  if (weakest_vertical) {
-    L.push_back(
-        manoeuvres
-            ? "The vertical drift is seen through the heading error it builds, which reaches the "
-              "velocity only with horizontal acceleration: the turns and speed changes of this "
-              "flight excite it; more of them would determine it better."
-            : "The vertical drift is seen through the heading error it builds, which reaches the "
-              "velocity only with horizontal acceleration (turns, speed changes): this flight has "
-              "none, so only the slow Earth-rate coupling over its length determines it.");
-  } else {
-    L.push_back(
-        manoeuvres
-            ? "Horizontal drifts tilt the platform and show at once in the velocity error "
-              "(g Phi); the heading changes separate the across-track drift from a heading "
-              "error."
-            : "Without turns a heading error PhiUP tilts the platform like an east-axis drift of "
-              "Omega cos(lat) PhiUP, so the drift across the (constant) heading is confounded "
-              "with the initial heading error: a heading change would separate them.");
+  bool said_vertical = false, said_horizontal = false;
+  for (int i = 2; i >= 0; --i) {
+    const DriftDirection& d = out.directions[i];
+    const bool weak = d.status != DriftDirection::Status::kWell || i == 2;
+    if (!weak) continue;
+    if (std::abs(d.axis_b.z()) > 0.7) {
+      if (said_vertical) continue;
+      said_vertical = true;
+      L.push_back(
+          manoeuvres
+              ? "The vertical drift is seen through the heading error it builds, which reaches "
+                "the velocity only with horizontal acceleration: the turns and speed changes of "
+                "this flight excite it; more of them would determine it better."
+              : "The vertical drift is seen through the heading error it builds, which reaches "
+                "the velocity only with horizontal acceleration (turns, speed changes): this "
+                "flight has none, so only the slow Earth-rate coupling over its length "
+                "determines it.");
+    } else {
+      if (said_horizontal) continue;
+      said_horizontal = true;
+      L.push_back(
+          manoeuvres
+              ? "Horizontal drifts tilt the platform and show at once in the velocity error "
+                "(g Phi); the heading changes separate the across-track drift from a heading "
+                "error."
+              : "Without turns a heading error PhiUP tilts the platform like an east-axis drift "
+                "of Omega cos(lat) PhiUP, so the horizontal drift across the (constant) heading "
+                "is confounded with the initial heading error and rests on its prior: a heading "
+                "change would separate them.");
+    }
   }
   if (ex.schuler_periods < 0.5) {
     L.push_back(

@@ -126,7 +126,10 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
     double step_sigma = kNaN;
     bool converged = last_step_deg_h < o.drift_tolerance_deg_per_h;
     Eigen::MatrixXd M_it;
-    if (!converged && o.step_tolerance_sigma > 0.0) {
+    // The step's sigma needs the marginal information: skip it on a first step that is far
+    // above the tolerance (it is hundreds of sigmas in every flight seen so far).
+    const bool want_sigma = it > 1 || last_step_deg_h < 100.0 * o.drift_tolerance_deg_per_h;
+    if (!converged && o.step_tolerance_sigma > 0.0 && want_sigma) {
       t0 = Clock::now();
       M_it = bs.MarginalInformation();
       info_s += Seconds(t0);
@@ -164,7 +167,8 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
     const Eigen::VectorXd dc = bs.Constants();
     const ErrVec x0 = bs.Initial();
     diag.figures.emplace_back("drift_update_" + std::to_string(it) + "_deg_per_h", last_step_deg_h);
-    diag.figures.emplace_back("step_sigma_" + std::to_string(it), step_sigma);
+    if (std::isfinite(step_sigma))
+      diag.figures.emplace_back("step_sigma_" + std::to_string(it), step_sigma);
     run.iterations = it;
     diag.figures.emplace_back("attitude_step_" + std::to_string(it) + "_deg",
                               units::RadToDeg(x0.segment<3>(kPhiE).norm()));
@@ -174,9 +178,11 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
     if (last && damped) bs.SetAttitudeStepDamping(0.0);  // the covariance is the model's only
 
     if (last) {
-      t0 = Clock::now();
-      cov = bs.Covariance();
-      cov_s = Seconds(t0);
+      if (o.covariance == SmootherCovariance::kCeres) {
+        t0 = Clock::now();
+        cov = bs.Covariance();
+        cov_s = Seconds(t0);
+      }
       if (M_it.size() > 0 && !damped) {
         M = M_it;
       } else {
@@ -185,6 +191,7 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
         info_s += Seconds(t0);
       }
       run.last_states = bs.States();
+      run.last_initial = x0;
       run.applied_drift_b = drift_b;
       run.applied_accel_bias_b = bias_b;
       run.applied_initial = initial;
@@ -210,7 +217,6 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   run.drift_b = drift_b;
   run.accel_bias_b = bias_b;
   run.initial = initial;
-  run.covariance_c = cov.cc;
 
   // --- uncertainty and observability ---
   // Drift information: e_0 (and the accelerometer biases) marginalised out of M.
@@ -236,6 +242,18 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
       AnalyseDriftObservability(info, info_prior, MeasureExcitation(flight, run.last_lin));
   const DriftObservability& obs = run.observability;
 
+  const bool elim_ok = cov_elim.allFinite() && (cov_elim.diagonal().array() > 0.0).all();
+  if (o.covariance == SmootherCovariance::kElimination) {
+    cov.ok = elim_ok;
+    cov.cc = cov_elim;
+    if (!elim_ok) cov.message = "the drift information is singular: no covariance";
+  } else if (!cov.ok && elim_ok) {
+    diag.notes.push_back(cov.message +
+                         "; the sigmas come from the block elimination of J^T J instead");
+    cov.cc = cov_elim;
+    cov.ok = true;
+  }
+  run.covariance_c = cov.cc;
   est.drift_b = drift_b;
   est.sigma_b = cov.ok ? Vec3(cov.cc.diagonal().head<3>().cwiseSqrt()) : Vec3::Constant(kNaN);
   Vec3 undetermined = Vec3::Zero();  // share of each axis in the undetermined directions
@@ -348,6 +366,8 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   sum += Fmt("GNSS epochs: %.0f used, %.0f down-weighted by the robust loss\n",
              static_cast<double>(diag.updates), static_cast<double>(diag.rejected));
   if (!cov.ok) diag.notes.push_back(cov.message);
+  diag.figures.emplace_back("covariance_from_ceres",
+                            o.covariance == SmootherCovariance::kCeres ? 1.0 : 0.0);
   if (o.process_noise == SmootherProcessNoise::kZero) {
     diag.notes.push_back(
         "Q = 0: the heading random walk from the gyro noise is not in this model, so the z "

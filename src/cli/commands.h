@@ -12,5 +12,6 @@ void AddEstimateCommand(CLI::App& app);
 void AddCompareCommand(CLI::App& app);
 void AddBatchCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddRefineCommand(CLI::App& app);
 
 }  // namespace driftlab::cli

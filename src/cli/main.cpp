@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   driftlab::cli::AddCompareCommand(app);
   driftlab::cli::AddBatchCommand(app);
   driftlab::cli::AddBenchCommand(app);
+  driftlab::cli::AddRefineCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -62,6 +62,7 @@ bool SmootherOptions::Validate(std::string* why) const {
   if (!Positive(solver.initial_trust_region_radius))
     return *why = "smoother.solver.initial_trust_region_radius must be > 0", false;
   if (solver.num_threads < 1) return *why = "smoother.solver.num_threads must be >= 1", false;
+
   return true;
 }
 
@@ -102,6 +103,11 @@ void LoadSmootherOptions(io::YamlMap& m, SmootherOptions* o) {
   m.Get("step_tolerance_sigma", &o->step_tolerance_sigma);
   m.Get("max_attitude_step_deg", &o->max_attitude_step_deg);
 
+  s = o->covariance == SmootherCovariance::kElimination ? "elimination" : "ceres";
+  if (m.GetEnum("covariance", {"ceres", "elimination"}, &s))
+    o->covariance =
+        s == "elimination" ? SmootherCovariance::kElimination : SmootherCovariance::kCeres;
+
   io::YamlMap sv = m.Child("solver");
   sv.Get("max_num_iterations", &o->solver.max_num_iterations);
   sv.Get("function_tolerance", &o->solver.function_tolerance);
@@ -109,6 +115,7 @@ void LoadSmootherOptions(io::YamlMap& m, SmootherOptions* o) {
   sv.Get("parameter_tolerance", &o->solver.parameter_tolerance);
   sv.Get("initial_trust_region_radius", &o->solver.initial_trust_region_radius);
   sv.Get("num_threads", &o->solver.num_threads);
+
   sv.CheckUnknown();
   m.CheckUnknown();
 }

@@ -16,6 +16,11 @@ enum class SmootherProcessNoise {
   kZero,     ///< Q = 0: only e_0 and the constant drifts are unknown (the design card's fit)
 };
 
+/// How the uncertainty of the drifts and e_0 is computed: ceres::Covariance (SPARSE_QR on
+/// SuiteSparse; default), or the O(N) block elimination of J^T J along the chain (the same
+/// numbers to 1e-6, several times faster on long flights).
+enum class SmootherCovariance { kCeres, kElimination };
+
 /// Robust loss on the whitened GNSS velocity residual (scale in sigmas of that residual).
 enum class SmootherRobustLoss { kNone, kHuber, kCauchy };
 
@@ -24,7 +29,7 @@ enum class SmootherRobustLoss { kNone, kHuber, kCauchy };
 /// problem without robust loss.
 struct SmootherSolverOptions {
   int max_num_iterations = 50;
-  double function_tolerance = 1e-12;
+  double function_tolerance = 1e-9;
   double gradient_tolerance = 1e-14;
   double parameter_tolerance = 1e-12;
   double initial_trust_region_radius = 1e12;
@@ -65,6 +70,7 @@ struct SmootherOptions {
   /// the heading / east-drift valley; inactive at the final, converged solve.
   double max_attitude_step_deg = 2.0;
 
+  SmootherCovariance covariance = SmootherCovariance::kCeres;
   SmootherSolverOptions solver;
 
   /// The error model the smoother linearises with (noise densities in SI, constant drifts).

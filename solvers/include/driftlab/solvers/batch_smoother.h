@@ -37,6 +37,7 @@ struct BatchSolveReport {
   int ceres_iterations = 0;
   double initial_cost = 0.0, final_cost = 0.0;
   std::string ceres_message;
+  std::string ceres_report;  ///< Ceres' FullReport() of the last solve
   double build_s = 0.0, solve_s = 0.0;
   long parameters = 0, residual_blocks = 0;
 };
@@ -70,8 +71,9 @@ class BatchSmoother {
   /// for a step that would leave the linearisation's domain, never at the final solve.
   void SetAttitudeStepDamping(double sigma_rad);
 
-  /// Solve; throws std::runtime_error if Ceres returns no usable solution.
-  const BatchSolveReport& Solve();
+  /// Solve; throws std::runtime_error if Ceres returns no usable solution. max_iterations > 0
+  /// caps the Ceres iterations below the options' (a coarse step of the outer iteration).
+  const BatchSolveReport& Solve(int max_iterations = 0);
 
   int num_constants() const { return kc_; }
   bool zero_noise() const { return zero_noise_; }

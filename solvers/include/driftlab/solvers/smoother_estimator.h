@@ -29,6 +29,7 @@ struct SmootherRun {
   /// full states [e_k; c] per epoch: the refinement corrects that trajectory with them.
   LinearizedFlight last_lin;
   std::vector<ErrVec> last_states;
+  ErrVec last_initial;  ///< [e_0; c] of that solve
   Vec3 applied_drift_b = Vec3::Zero(), applied_accel_bias_b = Vec3::Zero();
   NavState applied_initial;
   Eigen::MatrixXd covariance_c;  ///< covariance of c (kC x kC) from ceres::Covariance
