@@ -1,7 +1,11 @@
 #include "estimator_factory.h"
 
 #include "driftlab/estimators/kalman_estimator.h"
+#include "driftlab/estimators/compensation_estimator.h"
 #include "driftlab/io/input_error.h"
+#if DRIFTLAB_HAVE_SOLVERS
+#include "driftlab/solvers/smoother_estimator.h"
+#endif
 
 namespace driftlab::cli {
 
@@ -14,8 +18,10 @@ const std::vector<std::string>& KnownMethods() {
 std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method) {
   if (method == "kalman") return std::make_unique<KalmanEstimator>(/*smooth=*/false);
   if (method == "kalman_rts") return std::make_unique<KalmanEstimator>(/*smooth=*/true);
-  // COMPENSATION_FACTORY
-  // SMOOTHER_FACTORY
+  if (method == "compensation") return std::make_unique<CompensationEstimator>();
+#if DRIFTLAB_HAVE_SOLVERS
+  if (method == "smoother") return std::make_unique<solvers::SmootherEstimator>();
+#endif
   std::string known;
   for (const auto& m : KnownMethods()) known += (known.empty() ? "" : "|") + m;
   throw InputError("--method",
