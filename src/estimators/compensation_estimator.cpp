@@ -139,7 +139,8 @@ class CompensationLoop : public InsObserver {
     const double dt = DtSeconds(t_prev_ns_, s.t_ns);
     t_prev_ns_ = s.t_ns;
 
-    const bool manoeuvre = detector_.Update(s.t_ns, dt, SignalsFrom(ins, w_c_n_));
+    const bool manoeuvre =
+        o_.manoeuvre.enabled && detector_.Update(s.t_ns, dt, SignalsFrom(ins, w_c_n_));
     const bool outage = s.t_ns - t_last_gnss_ns_ > gap_ns_;
     if (outage && !in_outage_) {
       in_outage_ = true;
@@ -245,22 +246,28 @@ class CompensationLoop : public InsObserver {
     };
     d.notes.push_back(
         "z drift: not observed by the horizontal Schuler loop (reported as NaN, not 0)");
-    d.notes.push_back(
-        "sigma: batch-means standard error over " + std::to_string(batches_.num_batches()) +
-        " batches of " + Fmt(o_.batch_s) +
-        " s; it covers the noise of the loop output, not a heading error Phi_U, which biases "
-        "the east-channel rate feedback by Omega cos(lat) Phi_U (about 0.15 deg/h per degree at "
-        "55.75 N)");
+    // Omega cos(lat) x 1 deg of heading error, in deg/h.
+    const double per_deg = earth::kOmegaIe * std::cos(flight.initial.lat_rad) * units::kDegToRad *
+                           units::kRadPerSecToDegPerHour;
+    char lat_buf[160];
+    std::snprintf(lat_buf, sizeof lat_buf, "%.3f deg/h per degree at %.2f deg latitude", per_deg,
+                  units::RadToDeg(flight.initial.lat_rad));
+    d.notes.push_back("sigma: batch-means standard error over " +
+                      std::to_string(batches_.num_batches()) + " batches of " + Fmt(o_.batch_s) +
+                      " s; it covers the noise of the loop output, not a heading error Phi_U, "
+                      "which biases the east-channel rate feedback by Omega cos(lat) Phi_U (" +
+                      lat_buf + ")");
     if (n_usable_ == 0)
       d.notes.push_back("no usable epochs (all in manoeuvres, outages or settling): no estimate");
+    else if (batches_.num_batches() < 2)
+      d.notes.push_back("fewer than two batches: no standard error");
     if (manoeuvre_s > 0.5 * flight.DurationS()) {
       d.notes.push_back(
           "manoeuvres cover " + Fmt(std::round(100.0 * manoeuvre_s / flight.DurationS())) +
           " % of the flight. Until the loop has closed the turn-rate signal carries the whole "
           "gyro drift (MEMS: often above 1 deg/s); for such flights raise "
           "compensation.manoeuvre thresholds and k1_per_s (standing tilt = 2 drift / K1)");
-    } else if (batches_.num_batches() < 2)
-      d.notes.push_back("fewer than two batches: no standard error");
+    }
     if (o_.projection == DriftProjection::kHeadingOnly)
       d.notes.push_back("projection heading_only: the paper's level-flight C_n_b = Rz(-H)");
 

@@ -36,7 +36,11 @@ bool ManoeuvreDetector::Update(TimeNs t_ns, double dt_s, const ManoeuvreSignals&
   } else {
     // First-order low-pass from rest, exact for a signal held over the step:
     // x += (1 - e^{-dt/tau}) (u - x).
-    const double k = 1.0 - std::exp(-std::max(dt_s, 0.0) / o_.filter_tau_s);
+    if (dt_s != k_dt_s_) {  // the IMU step is nearly always the same: exp once
+      k_dt_s_ = dt_s;
+      k_ = 1.0 - std::exp(-std::max(dt_s, 0.0) / o_.filter_tau_s);
+    }
+    const double k = k_;
     w_f_ += k * (s.w_nb_b - w_f_);
     a_f_ += k * (s.a_h_n - a_f_);
   }

@@ -49,6 +49,10 @@ TEST_P(CompensationRealFlight, RunsWritesAHistoryAndGivesFiniteNumbers) {
   EXPECT_EQ(e.diagnostics.updates + e.diagnostics.rejected, e.diagnostics.gnss_epochs);
   EXPECT_GT(Figure(e, "manoeuvres"), 0.0);
   EXPECT_FALSE(e.summary.empty());
+  bool says_why = false;
+  for (const std::string& n : e.diagnostics.notes)
+    says_why |= n.find("manoeuvres cover") != std::string::npos;
+  EXPECT_TRUE(says_why) << "a flight that is all manoeuvre says so and what to change";
 
   // The loop closed throughout (detection off) with a stiffer gain for MEMS drifts (K1 = 0.5:
   // standing tilt 2 d / K1 = 5 deg for 4000 deg/h instead of 23 deg): finite x and y.

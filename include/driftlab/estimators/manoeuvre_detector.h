@@ -60,6 +60,7 @@ class ManoeuvreDetector {
   ManoeuvreOptions o_;
   double rate_on_, rate_off_;  // rad/s
   bool in_manoeuvre_ = false;
+  double k_dt_s_ = -1.0, k_ = 0.0;  // low-pass gain for the last step length
   Vec3 w_f_ = Vec3::Zero();
   Eigen::Vector2d a_f_ = Eigen::Vector2d::Zero();
   std::vector<ManoeuvreInterval> intervals_;
