@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "driftlab/core/earth.h"
 #include "driftlab/core/units.h"
 
 namespace driftlab {
@@ -13,12 +12,12 @@ ManoeuvreSignals SignalsFrom(const Strapdown& ins, const Vec3& w_c_n) {
   ManoeuvreSignals out;
   // w_nb_b = w_ib_b - C_b_n (w_in_n + w_c_n) (w_in_n at the last step's mid-point): the rate the
   // attitude update integrates, Strapdown: q_n_b <- Exp(-(w_in_n + w_c_n) dt) q_n_b Exp(phi_b).
-  out.w_nb_b = ins.w_ib_b() - s.C_n_b().transpose() * (ins.w_in_n() + w_c_n);
+  out.w_nb_b = ins.w_ib_b() - s.q_n_b.conjugate() * (ins.w_in_n() + w_c_n);
   // a_n = f_n + g_n - (2 w_ie_n + w_en_n) x v_n; gravity is vertical, so only the Coriolis and
-  // transport terms remain in the horizontal part.
-  const Vec3 w_ie_n = earth::EarthRateN(s.lat_rad);
-  const Vec3 w_en_n = ins.w_in_n() - w_ie_n;
-  const Vec3 a_n = ins.f_n() - (2.0 * w_ie_n + w_en_n).cross(s.v_n);
+  // transport terms remain in the horizontal part. 2 w_in_n = 2 w_ie_n + 2 w_en_n stands in for
+  // 2 w_ie_n + w_en_n (no trigonometry per step): off by w_en_n x v_n, about V^2 / R
+  // (4e-4 m/s^2 at 50 m/s, 0.01 m/s^2 at 250 m/s, against thresholds of tenths of m/s^2).
+  const Vec3 a_n = ins.f_n() - (2.0 * ins.w_in_n()).cross(s.v_n);
   out.a_h_n = a_n.head<2>();
   return out;
 }

@@ -9,7 +9,7 @@
 //               loop's rate feedback w_c_n included, the horizontal gyro drift the loop has
 //               already estimated does not read as a turn;
 //   horizontal acceleration |a_h|, a_n = f_n + g_n - (2 w_ie_n + w_en_n) x v_n, its E and N
-//               components, m/s^2.
+//               components, m/s^2 (with 2 w_in_n for the rate term: off by V^2/R).
 // Both vectors are low-passed (first order, filter_tau_s, starting from rest) before their norms
 // are compared with the thresholds. Hysteresis: a manoeuvre starts when either norm exceeds its
 // `on` threshold and ends when both are at or below their `off` thresholds. Settling after a
