@@ -35,7 +35,8 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(const SmootherOptions& o) {
 
 template <int kC>
 void AddFactors(const LinearizedFlight& lin, ceres::LossFunction* loss, bool zero_noise, double* e,
-                double* c, ceres::Problem* problem) {
+                double* c, ceres::Problem* problem,
+                std::vector<const ceres::CostFunction*>* dynamics) {
   constexpr int n = kErrorBlock + kC;
   if (zero_noise) {
     // e_k = T_k [e_0; c], T_k = A_k ... A_0 (the constant rows of T stay [0 I]).
@@ -49,13 +50,36 @@ void AddFactors(const LinearizedFlight& lin, ceres::LossFunction* loss, bool zer
     }
     return;
   }
+  dynamics->reserve(lin.epochs.size());
   for (size_t k = 0; k < lin.epochs.size(); ++k) {
     const LinearizedEpoch& ep = lin.epochs[k];
     double* e_prev = e + kErrorBlock * k;
     double* e_k = e_prev + kErrorBlock;
-    problem->AddResidualBlock(DynamicsResidual<kC>::Create(ep.A, ep.Qd), nullptr, e_prev, e_k, c);
+    DynamicsResidual<kC>* f = DynamicsResidual<kC>::Create(ep.A, ep.Qd);
+    dynamics->push_back(f);
+    problem->AddResidualBlock(f, nullptr, e_prev, e_k, c);
     if (ep.has_measurement)
       problem->AddResidualBlock(VelocityResidual::Create(ep.z, ep.R), loss, e_k);
+  }
+}
+
+// dx_k = A_ee dx_k-1 + A_ec c from r = W e_k + J_prev e_k-1 + J_c c (r = 0 for the noise-free
+// response): e_k = -W^-1 (J_prev e_k-1 + J_c c).
+template <int kC>
+void PropagateFactors(const std::vector<const ceres::CostFunction*>& dynamics, const ErrVec& dx0,
+                      std::vector<ErrVec>* out) {
+  constexpr int n = kErrorBlock + kC;
+  const Eigen::Matrix<double, kC, 1> c = dx0.tail<kC>();
+  Eigen::Matrix<double, kErrorBlock, 1> e = dx0.head<kErrorBlock>();
+  out->assign(dynamics.size(), ErrVec::Zero(n));
+  for (size_t k = 0; k < dynamics.size(); ++k) {
+    const auto& J = static_cast<const DynamicsResidual<kC>*>(dynamics[k])->J();
+    const Eigen::Matrix<double, kErrorBlock, kErrorBlock> W = J.template middleCols<5>(5);
+    const Eigen::Matrix<double, kErrorBlock, 1> rhs =
+        J.template middleCols<5>(0) * e + J.template middleCols<kC>(10) * c;
+    e = -W.template triangularView<Eigen::Lower>().solve(rhs);
+    (*out)[k].template head<kErrorBlock>() = e;
+    (*out)[k].template tail<kC>() = c;
   }
 }
 
@@ -110,10 +134,11 @@ void BatchSmoother::Build(const LinearizedFlight& lin, const SmootherPrior& prio
           c_.data());
     }
   }
+  num_epochs_ = lin.epochs.size();
   if (kc_ == 3)
-    AddFactors<3>(lin, loss_.get(), zero_noise_, e_.data(), c_.data(), problem_.get());
+    AddFactors<3>(lin, loss_.get(), zero_noise_, e_.data(), c_.data(), problem_.get(), &dynamics_);
   else
-    AddFactors<5>(lin, loss_.get(), zero_noise_, e_.data(), c_.data(), problem_.get());
+    AddFactors<5>(lin, loss_.get(), zero_noise_, e_.data(), c_.data(), problem_.get(), &dynamics_);
 
   report_.parameters = problem_->NumParameters();
   report_.residual_blocks = problem_->NumResidualBlocks();
@@ -178,20 +203,32 @@ const BatchSolveReport& BatchSmoother::Solve(int max_iterations) {
   report_.ceres_report = summary.FullReport();
 
   // States along the flight.
-  const LinearizedFlight& lin = *lin_;
-  states_.assign(lin.epochs.size(), ErrVec::Zero(n_));
-  const Eigen::VectorXd c = Constants();
   if (zero_noise_) {
-    ErrVec x = Initial();
-    for (size_t k = 0; k < lin.epochs.size(); ++k) states_[k] = x = lin.epochs[k].A * x;
+    states_ = Propagate(Initial());
   } else {
-    for (size_t k = 0; k < lin.epochs.size(); ++k) {
+    const Eigen::VectorXd c = Constants();
+    states_.assign(num_epochs_, ErrVec::Zero(n_));
+    for (size_t k = 0; k < num_epochs_; ++k) {
       states_[k].head<5>() = Eigen::Map<const Eigen::Matrix<double, 5, 1>>(&e_[5 * (k + 1)]);
       states_[k].tail(kc_) = c;
     }
   }
   report_.solve_s = Seconds(t0);
   return report_;
+}
+
+std::vector<ErrVec> BatchSmoother::Propagate(const ErrVec& dx0) const {
+  std::vector<ErrVec> out;
+  if (zero_noise_) {
+    ErrVec x = dx0;
+    out.reserve(lin_->epochs.size());
+    for (const LinearizedEpoch& ep : lin_->epochs) out.push_back(x = ep.A * x);
+  } else if (kc_ == 3) {
+    PropagateFactors<3>(dynamics_, dx0, &out);
+  } else {
+    PropagateFactors<5>(dynamics_, dx0, &out);
+  }
+  return out;
 }
 
 ErrVec BatchSmoother::Initial() const {

@@ -32,8 +32,6 @@ std::string DegPerHour(double sigma_rad_s) {
   return Format(s < 0.01 ? "%.4f deg/h" : (s < 1.0 ? "%.3f deg/h" : "%.2f deg/h"), s);
 }
 
-double HeadingOf(const Mat3& C_n_b) { return std::atan2(C_n_b(0, 1), C_n_b(1, 1)); }
-
 double WrapPi(double a) {
   while (a > units::kPi) a -= 2.0 * units::kPi;
   while (a < -units::kPi) a += 2.0 * units::kPi;
@@ -42,7 +40,10 @@ double WrapPi(double a) {
 
 }  // namespace
 
-FlightExcitation MeasureExcitation(const Flight& flight, const LinearizedFlight& lin) {
+double HeadingOf(const Mat3& C_n_b) { return std::atan2(C_n_b(0, 1), C_n_b(1, 1)); }
+
+FlightExcitation MeasureExcitation(const Flight& flight, const std::vector<TimeNs>& t_ns,
+                                   const std::vector<double>& heading_rad) {
   FlightExcitation x;
   x.duration_s = flight.DurationS();
   x.schuler_periods = x.duration_s / kSchulerPeriodS;
@@ -58,10 +59,10 @@ FlightExcitation MeasureExcitation(const Flight& flight, const LinearizedFlight&
     in_turn = false;
     turn_s = turn_change = 0.0;
   };
-  for (size_t k = 1; k < lin.epochs.size(); ++k) {
-    const double dt = DtSeconds(lin.epochs[k - 1].t_ns, lin.epochs[k].t_ns);
+  for (size_t k = 1; k < t_ns.size() && k < heading_rad.size(); ++k) {
+    const double dt = DtSeconds(t_ns[k - 1], t_ns[k]);
     if (dt <= 0.0) continue;
-    const double dh = WrapPi(HeadingOf(lin.epochs[k].C_n_b) - HeadingOf(lin.epochs[k - 1].C_n_b));
+    const double dh = WrapPi(heading_rad[k] - heading_rad[k - 1]);
     const double rate_deg_s = std::abs(dh / dt) * units::kRadToDeg;
     x.max_turn_rate_deg_s = std::max(x.max_turn_rate_deg_s, rate_deg_s);
     if (rate_deg_s > kTurnRateDegS) {

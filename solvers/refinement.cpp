@@ -56,8 +56,8 @@ class NavRecorder : public InsObserver {
 }  // namespace
 
 std::vector<NavState> RefinedTrajectory(const Flight& flight, const SmootherRun& run) {
-  const LinearizedFlight& lin = run.last_lin;
-  if (run.last_states.size() != lin.epochs.size() || run.last_initial.size() < 5)
+  const std::vector<SmoothedEpoch>& epochs = run.epochs;
+  if (epochs.empty() || run.last_initial.size() < 5)
     throw std::invalid_argument("RefinedTrajectory: the smoother run holds no smoothed states");
 
   // The mechanization exactly as the last linearisation ran it.
@@ -73,14 +73,14 @@ std::vector<NavState> RefinedTrajectory(const Flight& flight, const SmootherRun&
 
   // Smoothed errors at the initial time and every epoch, and the position error
   // dp_EN(t_k) = int_t0^t_k dV dt (trapezoid).
-  std::vector<TimeNs> t(lin.epochs.size() + 1);
+  std::vector<TimeNs> t(epochs.size() + 1);
   std::vector<Eigen::Matrix<double, 5, 1>> e(t.size());
   std::vector<Eigen::Vector2d> dp(t.size(), Eigen::Vector2d::Zero());
-  t[0] = lin.t0_ns;
+  t[0] = run.t0_ns;
   e[0] = run.last_initial.head<5>();
-  for (size_t k = 0; k < lin.epochs.size(); ++k) {
-    t[k + 1] = lin.epochs[k].t_ns;
-    e[k + 1] = run.last_states[k].head<5>();
+  for (size_t k = 0; k < epochs.size(); ++k) {
+    t[k + 1] = epochs[k].t_ns;
+    e[k + 1] = epochs[k].e;
     dp[k + 1] = dp[k] + 0.5 * DtSeconds(t[k], t[k + 1]) * (e[k].head<2>() + e[k + 1].head<2>());
   }
 

@@ -114,7 +114,26 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
     if (kc == 5) prior.mean.tail<2>() = -bias_b.head<2>();
 
     BatchSmoother bs(lin, prior, o);
-    if (!guess.empty()) bs.SetStartingPoint(guess0, guess);
+    // What the report and the refinement need from the epochs; then, with process noise, the
+    // linearised flight (1.7 kB an epoch) is released before the solve: the factors hold it all.
+    std::vector<SmoothedEpoch> epochs(lin.epochs.size());
+    for (size_t k = 0; k < lin.epochs.size(); ++k) {
+      const LinearizedEpoch& ep = lin.epochs[k];
+      epochs[k].t_ns = ep.t_ns;
+      epochs[k].has_measurement = ep.has_measurement;
+      epochs[k].z = ep.z;
+      epochs[k].R = ep.R;
+      epochs[k].heading_rad = HeadingOf(ep.C_n_b);
+    }
+    const TimeNs t0_ns = lin.t0_ns;
+    if (o.process_noise != SmootherProcessNoise::kZero) {
+      lin.epochs.clear();
+      lin.epochs.shrink_to_fit();
+    }
+    if (!guess.empty()) {
+      bs.SetStartingPoint(guess0, guess);
+      std::vector<ErrVec>().swap(guess);
+    }
     last_report = bs.Solve();
     build_s += last_report.build_s;
     solve_s += last_report.solve_s;
@@ -190,7 +209,9 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
         M = bs.MarginalInformation();
         info_s += Seconds(t0);
       }
-      run.last_states = bs.States();
+      for (size_t k = 0; k < epochs.size(); ++k) epochs[k].e = bs.States()[k].head<5>();
+      run.epochs = std::move(epochs);
+      run.t0_ns = t0_ns;
       run.last_initial = x0;
       run.applied_drift_b = drift_b;
       run.applied_accel_bias_b = bias_b;
@@ -200,19 +221,13 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
     if (kc == 5) bias_b.head<2>() += dc.tail<2>();
     initial = CorrectInitial(initial, x0.segment<3>(kPhiE), Vec3(x0(kDVE), x0(kDVN), 0.0));
     accum_e0 += x0.head<5>();
-    if (last) {
-      run.last_lin = std::move(lin);
-      break;
-    }
+    if (last) break;
     // Relative to the corrected mechanization the errors are the old ones minus the response
     // of the linear model to the correction dx = [e_0; c]: dx_k = A_k dx_k-1.
-    ErrVec dx = x0;
-    guess0 = x0 - dx;  // zero
+    guess0 = ErrVec::Zero(n);
     guess = bs.States();
-    for (size_t k = 0; k < guess.size(); ++k) {
-      dx = lin.epochs[k].A * dx;
-      guess[k] -= dx;
-    }
+    const std::vector<ErrVec> response = bs.Propagate(x0);
+    for (size_t k = 0; k < guess.size(); ++k) guess[k] -= response[k];
   }
   run.drift_b = drift_b;
   run.accel_bias_b = bias_b;
@@ -238,8 +253,16 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   for (int i = 0; i < 3; ++i)
     if (prior0.sigma(kDriftX + i) > 0.0)
       info_prior(i, i) = 1.0 / (prior0.sigma(kDriftX + i) * prior0.sigma(kDriftX + i));
+  std::vector<TimeNs> t_ns;
+  std::vector<double> heading;
+  t_ns.reserve(run.epochs.size());
+  heading.reserve(run.epochs.size());
+  for (const SmoothedEpoch& ep : run.epochs) {
+    t_ns.push_back(ep.t_ns);
+    heading.push_back(ep.heading_rad);
+  }
   run.observability =
-      AnalyseDriftObservability(info, info_prior, MeasureExcitation(flight, run.last_lin));
+      AnalyseDriftObservability(info, info_prior, MeasureExcitation(flight, t_ns, heading));
   const DriftObservability& obs = run.observability;
 
   const bool elim_ok = cov_elim.allFinite() && (cov_elim.diagonal().array() > 0.0).all();
@@ -270,15 +293,14 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   est.initial_dv_n = Vec3(accum_e0(kDVE), accum_e0(kDVN), 0.0);
 
   // --- residuals along the flight ---
-  const LinearizedFlight& lin = run.last_lin;
+  const std::vector<SmoothedEpoch>& epochs = run.epochs;
   const bool robust = o.robust_loss != SmootherRobustLoss::kNone;
   diag.gnss_epochs = static_cast<long>(flight.gnss.size());
-  for (size_t k = 0; k < lin.epochs.size(); ++k) {
-    const LinearizedEpoch& ep = lin.epochs[k];
+  for (const SmoothedEpoch& ep : epochs) {
     if (!ep.has_measurement) continue;
     InnovationSample s;
     s.t_ns = ep.t_ns;
-    const Eigen::Vector2d r = ep.z - run.last_states[k].head<2>();
+    const Eigen::Vector2d r = ep.z - ep.e.head<2>();
     s.innov_e_mps = r.x();
     s.innov_n_mps = r.y();
     s.nis = r.dot(ep.R.ldlt().solve(r));  // post-fit, so smaller than a filter's NIS
@@ -296,9 +318,8 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   h.sigma_b = est.sigma_b;
   h.t_ns = flight.initial.t_ns;
   est.history.push_back(h);
-  for (const LinearizedEpoch& ep : lin.epochs) {
-    if (DtSeconds(est.history.back().t_ns, ep.t_ns) < 1.0 - 1e-9 && &ep != &lin.epochs.back())
-      continue;
+  for (const SmoothedEpoch& ep : epochs) {
+    if (DtSeconds(est.history.back().t_ns, ep.t_ns) < 1.0 - 1e-9 && &ep != &epochs.back()) continue;
     h.t_ns = ep.t_ns;
     est.history.push_back(h);
   }
@@ -309,7 +330,7 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   fig("converged", run.converged ? 1.0 : 0.0);
   fig("damped_steps", damped_steps);
   fig("last_drift_update_deg_per_h", last_step_deg_h);
-  fig("epochs", static_cast<double>(lin.epochs.size()));
+  fig("epochs", static_cast<double>(epochs.size()));
   fig("parameters", static_cast<double>(last_report.parameters));
   fig("residual_blocks", static_cast<double>(last_report.residual_blocks));
   fig("ceres_iterations_last", last_report.ceres_iterations);
@@ -342,13 +363,12 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   // --- words ---
   const Vec3 d = est.drift_b * kToDegH, s = est.sigma_b * kToDegH;
   std::string& sum = est.summary;
-  sum =
-      o.process_noise == SmootherProcessNoise::kZero
-          ? "smoother: batch least squares, Q = 0 (initial errors and constant drifts fitted to "
-            "all velocity mismatches)"
-          : Fmt("smoother: batch least squares over %.0f epochs, Q from ARW %.4g deg/sqrt(h) "
-                "and VRW %.4g m/s/sqrt(h)",
-                static_cast<double>(lin.epochs.size()), o.arw_deg_per_sqrt_h, o.vrw_mps_per_sqrt_h);
+  sum = o.process_noise == SmootherProcessNoise::kZero
+            ? "smoother: batch least squares, Q = 0 (initial errors and constant drifts fitted to "
+              "all velocity mismatches)"
+            : Fmt("smoother: batch least squares over %.0f epochs, Q from ARW %.4g deg/sqrt(h) "
+                  "and VRW %.4g m/s/sqrt(h)",
+                  static_cast<double>(epochs.size()), o.arw_deg_per_sqrt_h, o.vrw_mps_per_sqrt_h);
   if (robust) {
     sum += o.robust_loss == SmootherRobustLoss::kHuber ? ", Huber" : ", Cauchy";
     sum += Fmt(" loss at %.3g sigma.\n", o.robust_loss_scale);

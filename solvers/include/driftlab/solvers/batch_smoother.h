@@ -21,6 +21,7 @@
 #include "driftlab/ins/linearized_flight.h"
 
 namespace ceres {
+class CostFunction;
 class Problem;
 class LossFunction;
 }  // namespace ceres
@@ -54,7 +55,9 @@ struct ConstantCovariance {
 class BatchSmoother {
  public:
   /// Builds the problem. Throws std::runtime_error if Ceres lacks SuiteSparse, and
-  /// std::invalid_argument if the flight and the prior disagree in size.
+  /// std::invalid_argument if the flight and the prior disagree in size. The factors copy what
+  /// they need: with process noise `lin` may be released once the smoother is built; with
+  /// process_noise zero it must outlive Solve() and Propagate().
   BatchSmoother(const LinearizedFlight& lin, const SmootherPrior& prior,
                 const SmootherOptions& options);
   ~BatchSmoother();
@@ -80,6 +83,10 @@ class BatchSmoother {
   /// The solution: [e_0; c] at lin.t0_ns, and [e_k; c] at every epoch of the flight.
   ErrVec Initial() const;
   const std::vector<ErrVec>& States() const { return states_; }
+  size_t num_epochs() const { return num_epochs_; }
+  /// The model's response at every epoch to a change dx0 of [e_0; c]: dx_k = A_k dx_k-1, taken
+  /// from the dynamics factors (A_ee = -W^-1 J_prev, A_ec = -W^-1 J_c with W = J_k).
+  std::vector<ErrVec> Propagate(const ErrVec& dx0) const;
   Eigen::VectorXd Constants() const;
 
   /// ceres::Covariance of c and e_0 (SPARSE_QR on SuiteSparse; DENSE_SVD with Q = 0).
@@ -98,7 +105,9 @@ class BatchSmoother {
   SmootherOptions options_;
   int n_ = 0, kc_ = 3;
   bool zero_noise_ = false;
-  const LinearizedFlight* lin_ = nullptr;
+  const LinearizedFlight* lin_ = nullptr;  // used with process_noise zero only
+  size_t num_epochs_ = 0;
+  std::vector<const ceres::CostFunction*> dynamics_;  // one per epoch (owned by the problem)
   std::vector<double> e_;  // 5 per block: the initial time, then every epoch (Q > 0 only)
   std::vector<double> c_;
   std::unique_ptr<ceres::LossFunction> loss_;

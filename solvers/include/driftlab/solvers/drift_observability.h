@@ -32,7 +32,12 @@ struct FlightExcitation {
   double accelerating_s = 0.0;  ///< time with horizontal acceleration > 0.3 m/s^2
 };
 
-FlightExcitation MeasureExcitation(const Flight& flight, const LinearizedFlight& lin);
+/// t_ns, heading_rad: the INS heading at the epochs (from the linearisation).
+FlightExcitation MeasureExcitation(const Flight& flight, const std::vector<TimeNs>& t_ns,
+                                   const std::vector<double>& heading_rad);
+
+/// Heading clockwise from north of the body Y axis, rad.
+double HeadingOf(const Mat3& C_n_b);
 
 struct DriftDirection {
   Vec3 axis_b = Vec3::Zero();  ///< unit eigenvector, body RFU, largest component positive

@@ -15,6 +15,16 @@
 
 namespace driftlab::solvers {
 
+/// One epoch of the last linearisation, as the report and the refinement need it.
+struct SmoothedEpoch {
+  TimeNs t_ns = 0;
+  bool has_measurement = false;
+  Eigen::Vector2d z = Eigen::Vector2d::Zero();  ///< V_INS - V_GNSS (E, N), m/s
+  Eigen::Matrix2d R = Eigen::Matrix2d::Identity();
+  double heading_rad = 0.0;                                             ///< INS heading
+  Eigen::Matrix<double, 5, 1> e = Eigen::Matrix<double, 5, 1>::Zero();  ///< smoothed error
+};
+
 /// The prior [e_0; c] from the options' sigmas (mean zero), n = 8 or 10 states.
 SmootherPrior MakePrior(const SmootherOptions& options);
 
@@ -25,10 +35,10 @@ struct SmootherRun {
                                      ///< determined: what the last solve gave)
   Vec3 accel_bias_b = Vec3::Zero();  ///< final accelerometer correction (x, y), m/s^2
   NavState initial;                  ///< the corrected initial state
-  /// The last linearisation (made with `applied_*` and `applied_initial`) and its smoothed
-  /// full states [e_k; c] per epoch: the refinement corrects that trajectory with them.
-  LinearizedFlight last_lin;
-  std::vector<ErrVec> last_states;
+  /// The epochs of the last linearisation (made with the `applied_*` corrections) with that
+  /// solve's smoothed errors e_k: the refinement corrects that trajectory with them.
+  TimeNs t0_ns = 0;
+  std::vector<SmoothedEpoch> epochs;
   ErrVec last_initial;  ///< [e_0; c] of that solve
   Vec3 applied_drift_b = Vec3::Zero(), applied_accel_bias_b = Vec3::Zero();
   NavState applied_initial;
