@@ -1,7 +1,7 @@
 #include "estimator_factory.h"
 
-#include "driftlab/estimators/kalman_estimator.h"
 #include "driftlab/estimators/compensation_estimator.h"
+#include "driftlab/estimators/kalman_estimator.h"
 #include "driftlab/io/input_error.h"
 #if DRIFTLAB_HAVE_SOLVERS
 #include "driftlab/solvers/smoother_estimator.h"

@@ -22,7 +22,8 @@ TEST(SimulateFiles, PerfectSensorFlightThroughTheFilesClosesTheRoundTrip) {
   sc.imu.rate_hz = 100;
   sc.gnss.sigma_v_mps = 1e-6;
   sc.gnss.sigma_pos_m = 1e-6;
-  const fs::path dir = fs::temp_directory_path() / ("driftlab_simfiles_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("driftlab_simfiles_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   sim::WriteSimulation(sim::Simulate(sc, {}), dir.string());
   const Flight f = io::LoadFlight((dir / "flight.yaml").string());
@@ -42,7 +43,8 @@ TEST(SimulateFiles, PerfectSensorFlightThroughTheFilesClosesTheRoundTrip) {
   EXPECT_LT(r.stats.max_e_mps, 2e-3);
   EXPECT_LT(r.stats.max_n_mps, 2e-3);
   std::printf("through the files: max horizontal %.3g m, attitude %.3g arcsec, |dV| max %.2e m/s\n",
-              max_pos, max_att / units::kArcsecToRad, std::max(r.stats.max_e_mps, r.stats.max_n_mps));
+              max_pos, max_att / units::kArcsecToRad,
+              std::max(r.stats.max_e_mps, r.stats.max_n_mps));
 }
 
 }  // namespace
