@@ -36,6 +36,18 @@ inline double AttitudeErrorRad(const NavState& a, const NavState& b) {
   return LogSO3(a.C_n_b().transpose() * b.C_n_b()).norm();
 }
 
+/// 20 minutes of the helicopter flight (three turns and the climb), 50 Hz IMU.
+inline sim::Scenario TwentyMinuteHeli(double gnss_rate_hz) {
+  sim::Scenario sc = HeliScenario();
+  sc.profile.segments.resize(6);
+  sim::Segment tail;
+  tail.duration_s = 1200.0 - sc.profile.DurationS();
+  sc.profile.segments.push_back(tail);
+  sc.imu.rate_hz = 50;
+  sc.gnss.rate_hz = gnss_rate_hz;
+  return sc;
+}
+
 /// A straight-and-level (or stationary) profile of the given duration.
 inline sim::MotionProfile StraightProfile(double duration_s, double speed_mps,
                                           double lat_deg = 55.75) {

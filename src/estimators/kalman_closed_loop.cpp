@@ -45,11 +45,8 @@ class ClosedLoopFilter : public InsObserver {
   void OnImu(Strapdown& ins, const ImuSample& s) override {
     prop_.AddImuStep(ins, DtSeconds(prev_ns_, s.t_ns));
     prev_ns_ = s.t_ns;
-    if (DtSeconds(last_epoch_ns_, s.t_ns) >= opt_.max_prediction_gap_s - 1e-9) {
-      const bool gnss_now =
-          next_gnss_ < flight_.gnss.size() && flight_.gnss[next_gnss_].t_ns <= s.t_ns;
-      if (!gnss_now) Epoch(ins, s.t_ns, nullptr, nullptr);
-    }
+    if (PredictionEpochDue(flight_, next_gnss_, last_epoch_ns_, s.t_ns, opt_.max_prediction_gap_s))
+      Epoch(ins, s.t_ns, nullptr, nullptr);
   }
 
   void OnGnss(Strapdown& ins, const GnssSample& g, const NavState& at) override {

@@ -47,6 +47,12 @@ void ErrorModelPropagator::Take(const Strapdown& ins, ErrMat* A, ErrMat* Qd) {
   acc_dt_ = 0.0;
 }
 
+bool PredictionEpochDue(const Flight& flight, size_t next_gnss, TimeNs last_epoch_ns, TimeNs t_ns,
+                        double max_gap_s) {
+  if (DtSeconds(last_epoch_ns, t_ns) < max_gap_s - 1e-9) return false;
+  return !(next_gnss < flight.gnss.size() && flight.gnss[next_gnss].t_ns <= t_ns);
+}
+
 namespace {
 
 class LinearizingObserver : public InsObserver {
@@ -60,11 +66,8 @@ class LinearizingObserver : public InsObserver {
     prop_.AddImuStep(ins, DtSeconds(prev_ns_, s.t_ns));
     prev_ns_ = s.t_ns;
     // Prediction-only epochs through GNSS gaps.
-    if (DtSeconds(last_epoch_ns_, s.t_ns) >= opt_.max_prediction_gap_s - 1e-9) {
-      const bool gnss_now =
-          next_gnss_ < flight_.gnss.size() && flight_.gnss[next_gnss_].t_ns <= s.t_ns;
-      if (!gnss_now) Emit(ins, s.t_ns, nullptr, nullptr, 0);
-    }
+    if (PredictionEpochDue(flight_, next_gnss_, last_epoch_ns_, s.t_ns, opt_.max_prediction_gap_s))
+      Emit(ins, s.t_ns, nullptr, nullptr, 0);
   }
   void OnGnss(Strapdown& ins, const GnssSample& g, const NavState& at) override {
     Emit(ins, g.t_ns, &g, &at, next_gnss_);

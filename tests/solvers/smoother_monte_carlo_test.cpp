@@ -14,17 +14,8 @@
 namespace driftlab::solvers {
 namespace {
 
-// 20 minutes of the helicopter flight: three turns and the climb.
-sim::Scenario TwentyMinuteHeli() {
-  sim::Scenario sc = test::HeliScenario();
-  sc.profile.segments.resize(6);
-  sim::Segment tail;
-  tail.duration_s = 1200.0 - sc.profile.DurationS();
-  sc.profile.segments.push_back(tail);
-  sc.imu.rate_hz = 50;
-  sc.gnss.rate_hz = 2;  // the consistency does not depend on the rate; 5 x fewer epochs
-  return sc;
-}
+// The consistency does not depend on the rate; 5 x fewer epochs
+sim::Scenario TwentyMinuteHeli() { return test::TwentyMinuteHeli(2); }
 
 TEST(SmootherMonteCarlo, NeesOfTwentySeedsIsInsideTheChiSquareBand) {
   const sim::Scenario sc = TwentyMinuteHeli();

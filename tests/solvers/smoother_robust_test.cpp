@@ -16,16 +16,8 @@ namespace {
 
 constexpr double kToDegH = units::kRadPerSecToDegPerHour;
 
-sim::Scenario TwentyMinuteHeli() {
-  sim::Scenario sc = test::HeliScenario();
-  sc.profile.segments.resize(6);
-  sim::Segment tail;
-  tail.duration_s = 1200.0 - sc.profile.DurationS();
-  sc.profile.segments.push_back(tail);
-  sc.imu.rate_hz = 50;
-  sc.gnss.rate_hz = 5;  // 6000 epochs, 60 outliers
-  return sc;
-}
+// 6000 epochs, 60 outliers
+sim::Scenario TwentyMinuteHeli() { return test::TwentyMinuteHeli(5); }
 
 DriftEstimate Estimate(const sim::Scenario& sc, SmootherRobustLoss loss) {
   SmootherOptions o;

@@ -41,6 +41,12 @@ struct LinearizedFlight {
   int num_states() const { return model.num_states(); }
 };
 
+/// Whether a prediction-only epoch is due at t_ns: max_gap_s since the last epoch and no GNSS
+/// epoch (flight.gnss[next_gnss]) falling in this IMU step. Shared by Linearize and the
+/// filters that drive the mechanization themselves, so both place epochs alike.
+bool PredictionEpochDue(const Flight& flight, size_t next_gnss, TimeNs last_epoch_ns, TimeNs t_ns,
+                        double max_gap_s);
+
 /// Run the mechanization and build the linear system.
 LinearizedFlight Linearize(const Flight& flight, const LinearizeOptions& options);
 
