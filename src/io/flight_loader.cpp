@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "driftlab/core/units.h"
 #include "driftlab/io/gnss_reader.h"
+#include "driftlab/io/gyro_course_check.h"
 #include "driftlab/io/imu_reader.h"
 #include "driftlab/io/input_error.h"
 #include "driftlab/io/nav_io.h"
@@ -59,6 +61,8 @@ Flight LoadFlight(const std::string& yaml_path) {
   std::string on_gap = "error";
   imu.GetEnum("on_gap", {"error", "split"}, &on_gap);
   imu_opt.allow_gaps = on_gap == "split";
+  std::string unit_check = "error";
+  imu.GetEnum("gyro_unit_check", {"error", "warn", "off"}, &unit_check);
   if (!(imu_opt.max_gap_s > 0.0)) imu.Error("max_gap_s", "expected > 0");
   if (!top.Has("imu")) top.Error("imu", "missing required section");
   imu.CheckUnknown();
@@ -232,6 +236,26 @@ Flight LoadFlight(const std::string& yaml_path) {
   }
   std::stable_sort(f.gnss.begin(), f.gnss.end(),
                    [](const GnssSample& a, const GnssSample& b) { return a.t_ns < b.t_ns; });
+
+  // Gyro unit: rotation about the vertical against the GNSS course change (imu.gyro_unit_check).
+  if (unit_check != "off") {
+    const GyroCourseFit fit = FitGyroToGnssCourse(f.imu, f.gnss);
+    char what[320];
+    std::snprintf(
+        what, sizeof what,
+        "the gyros turn %.3g times the GNSS course change (+/- %.2g, over %d turning windows, "
+        "%.0f deg of course change; expected about 1)",
+        fit.gain, fit.gain_sigma, fit.turning_windows, units::RadToDeg(fit.course_change_rad));
+    if (fit.conclusive && fit.gain > kGyroCourseDegPerSecGain) {
+      const std::string msg = std::string(what) +
+                              ": likely deg/s where rad/s is declared (imu.gyro_unit_check: warn "
+                              "or off to load anyway)";
+      if (unit_check == "error") throw InputError(imu_file, msg);
+      f.warnings.push_back(imu_file + ": " + msg);
+    } else if (fit.conclusive && (fit.gain < 0.3 || fit.gain > 3.0)) {
+      f.warnings.push_back(imu_file + ": " + what + ": check imu.axes and the gyro unit");
+    }
+  }
 
   EulerAngles att;
   att.roll_rad = units::DegToRad(att_deg.roll_rad);

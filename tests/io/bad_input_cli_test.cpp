@@ -34,6 +34,7 @@ const std::map<std::string, std::string> kExpected = {
     {"imu_rates_in_deg_per_s",
      "imu_rates_in_deg_per_s/imu.csv:344: angular rate of 51.22 rad/s is implausible (limit 40 "
      "rad/s): likely deg/s where rad/s is declared"},
+    {"imu_rates_gentle_in_deg_per_s", "imu_rates_gentle_in_deg_per_s/imu.csv: the gyros turn 5"},
     {"gnss_no_overlap", "gnss_no_overlap/gnss.csv: GNSS has no overlap with the IMU time span"},
     {"gnss_nan", "gnss_nan/gnss.csv:11: column 'v_n_mps': expected a finite number, got 'nan'"},
     {"yaml_unknown_key", "yaml_unknown_key/flight.yaml:9: gyro_units: unknown key"},

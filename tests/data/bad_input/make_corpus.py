@@ -42,6 +42,25 @@ def x8_in_deg_per_s():
     return "".join(out)
 
 
+def good_as_rates_in_deg_per_s():
+    # The good flight (a gentle 30 deg turn, rates below 1 deg/s) as rates with the gyro
+    # columns in deg/s under the rad/s header: below the 40 rad/s magnitude limit, so only the
+    # gyro-vs-GNSS-course check can see the unit mistake.
+    out = ["t_s,w_x_radps,w_y_radps,w_z_radps,f_x_mps2,f_y_mps2,f_z_mps2\n"]
+    t_prev = None
+    for line in IMU[1:]:
+        p = [float(x) for x in line.split(",")]
+        dt = p[0] - t_prev if t_prev is not None else None
+        t_prev = p[0]
+        if dt is None:
+            w, f = [0.0] * 3, [0.0, 0.0, 9.81]
+        else:
+            w = [x / dt * 57.29578 for x in p[1:4]]
+            f = [x / dt for x in p[4:7]]
+        out.append("%.6f,%s\n" % (p[0], ",".join("%.9e" % x for x in w + f)))
+    return "".join(out)
+
+
 X8_YAML = """name: x8_deg_per_s
 imu: {file: imu.csv, format: inertialnav_x8, axes: frd}
 gnss: {file: ../../../../datasets/inertialnav-x8-testlog2/gps.csv, format: inertialnav_x8, sigma_v_mps: 0.3}
@@ -64,6 +83,7 @@ CASES = {
     "imu_decreasing_time": ({"imu.csv": "".join(IMU[:450] + [IMU[451], IMU[450]] + IMU[452:])}, flight(imu="imu.csv")),
     "imu_gap": ({"imu.csv": "".join(IMU[:250] + IMU[280:])}, flight(imu="imu.csv", extra="")),
     "imu_rates_in_deg_per_s": ({"imu.csv": x8_in_deg_per_s()}, X8_YAML),
+    "imu_rates_gentle_in_deg_per_s": ({"imu.csv": good_as_rates_in_deg_per_s()}, flight(imu="imu.csv").replace("format: increments", "format: rates")),
     "gnss_no_overlap": ({"gnss.csv": "".join([GNSS[0]] + [field(l, 0, "%.3f" % (float(l.split(",")[0]) + 1000.0)) for l in GNSS[1:]])}, flight(gnss="gnss.csv")),
     "gnss_nan": ({"gnss.csv": "".join(GNSS[:10] + [field(GNSS[10], 5, "nan")] + GNSS[11:])}, flight(gnss="gnss.csv")),
     "yaml_unknown_key": ({}, flight(extra="gyro_units: degrees\n")),

@@ -1,0 +1,125 @@
+// The gyro-unit check against the GNSS course: gain about 1 on simulated and real flights with
+// the right unit, about 57.3 when the gyros are in deg/s, no verdict without turning.
+#include "driftlab/io/gyro_course_check.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "cli_util.h"
+#include "driftlab/core/units.h"
+#include "driftlab/io/flight_loader.h"
+#include "driftlab/io/input_error.h"
+#include "driftlab/sim/simulator.h"
+#include "test_util.h"
+
+namespace driftlab::io {
+namespace {
+
+Flight SimulatedTurns() {
+  sim::Scenario sc = test::TwentyMinuteHeli(1.0);
+  sc.imu.rate_hz = 20;
+  sc.gnss.outlier_fraction = 0.0;
+  return sim::ToFlight(sim::Simulate(sc, {}));
+}
+
+TEST(GyroCourseCheck, TheRightUnitGivesAGainOfAboutOne) {
+  const Flight f = SimulatedTurns();
+  const GyroCourseFit fit = FitGyroToGnssCourse(f.imu, f.gnss);
+  EXPECT_TRUE(fit.conclusive);
+  // Coordinated turns: the load factor undoes the bank of the body z axis.
+  EXPECT_NEAR(fit.gain, 1.0, 0.02) << fit.gain_sigma;
+  EXPECT_LT(fit.gain_sigma, 0.05);
+  EXPECT_GT(units::RadToDeg(fit.course_change_rad), 180.0);
+}
+
+TEST(GyroCourseCheck, GyrosInDegPerSecondGiveAGainOfAbout57) {
+  Flight f = SimulatedTurns();
+  const double gain_rad = FitGyroToGnssCourse(f.imu, f.gnss).gain;
+  for (ImuSample& s : f.imu) s.dtheta_b *= units::kRadToDeg;
+  const GyroCourseFit fit = FitGyroToGnssCourse(f.imu, f.gnss);
+  EXPECT_TRUE(fit.conclusive);
+  EXPECT_NEAR(fit.gain, gain_rad * units::kRadToDeg, 1e-6 * units::kRadToDeg);
+  EXPECT_GT(fit.gain, kGyroCourseDegPerSecGain);
+}
+
+TEST(GyroCourseCheck, AConstantGyroBiasGoesIntoTheOffsetNotTheGain) {
+  Flight f = SimulatedTurns();
+  const double gain = FitGyroToGnssCourse(f.imu, f.gnss).gain;
+  const double bias_radps = units::DegToRad(0.5);  // a poor MEMS gyro, about the vertical
+  for (size_t k = 1; k < f.imu.size(); ++k)
+    f.imu[k].dtheta_b.z() += bias_radps * DtSeconds(f.imu[k - 1].t_ns, f.imu[k].t_ns);
+  const GyroCourseFit fit = FitGyroToGnssCourse(f.imu, f.gnss);
+  EXPECT_NEAR(fit.gain, gain, 0.02);
+  // Clockwise about up: a positive z (counter-clockwise) bias is a negative offset.
+  EXPECT_NEAR(fit.offset_radps, -bias_radps, 0.05 * bias_radps);
+}
+
+TEST(GyroCourseCheck, AStraightFlightIsNotJudged) {
+  sim::Scenario sc = test::HeliScenario();
+  sc.profile = test::StraightProfile(600.0, 50.0);
+  sc.imu.rate_hz = 20;
+  const Flight f = sim::ToFlight(sim::Simulate(sc, {}));
+  const GyroCourseFit fit = FitGyroToGnssCourse(f.imu, f.gnss);
+  EXPECT_EQ(fit.turning_windows, 0) << "no turning window";
+  EXPECT_FALSE(fit.conclusive) << fit.gain << " +/- " << fit.gain_sigma;
+}
+
+TEST(GyroCourseCheck, OneGentleTurnIsEnough) {
+  // The bad-input corpus' good flight: one minute at 50 m/s with a 30 deg turn at 1 deg/s.
+  const Flight f = LoadFlight(test::SourcePath("tests/data/bad_input/good/flight.yaml"));
+  const GyroCourseFit fit = FitGyroToGnssCourse(f.imu, f.gnss);
+  EXPECT_TRUE(fit.conclusive) << fit.turning_windows << " windows, "
+                              << units::RadToDeg(fit.course_change_rad) << " deg";
+  EXPECT_NEAR(fit.gain, 1.0, 0.05) << fit.gain_sigma;
+}
+
+TEST(GyroCourseCheck, TheLoaderRefusesWarnsOrSkipsByOption) {
+  const std::string dir = test::SourcePath("tests/data/bad_input/imu_rates_gentle_in_deg_per_s");
+  std::string yaml = test::ReadFileText(dir + "/flight.yaml");
+  for (const char* f : {"file: imu.csv", "file: ../good/gnss.csv", "file: ../good/truth.csv"}) {
+    const std::string key = f;
+    yaml.replace(yaml.find(key), key.size(), "file: " + dir + "/" + key.substr(6));
+  }
+  test::TempDir tmp("gyro_unit_check");
+  auto load = [&](const std::string& option) {
+    std::string y = yaml;
+    if (!option.empty())
+      y.replace(y.find("axes: rfu}"), 10, "axes: rfu, gyro_unit_check: " + option + "}");
+    const std::string path = tmp / "flight.yaml";
+    std::ofstream(path) << y;
+    return LoadFlight(path);
+  };
+  try {
+    load("");
+    ADD_FAILURE() << "a gentle deg/s flight loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("likely deg/s where rad/s is declared"), std::string::npos)
+        << e.what();
+  }
+  const Flight warned = load("warn");
+  ASSERT_EQ(warned.warnings.size(), 1u);
+  EXPECT_NE(warned.warnings[0].find("the gyros turn 57"), std::string::npos) << warned.warnings[0];
+  EXPECT_TRUE(load("off").warnings.empty());
+}
+
+TEST(GyroCourseCheck, TheBundledRealFlightsPass) {
+  for (const char* c : {"configs/inertialnav_x8_testlog2.yaml", "configs/umn_thor_flight75.yaml"}) {
+    const Flight f = LoadFlight(test::SourcePath(c));
+    const GyroCourseFit fit = FitGyroToGnssCourse(f.imu, f.gnss);
+    SCOPED_TRACE(c);
+    std::printf("%s: gain %.3f +/- %.3f, offset %.4f deg/s, %d turning windows, %.0f deg\n", c,
+                fit.gain, fit.gain_sigma, units::RadToDeg(fit.offset_radps), fit.turning_windows,
+                units::RadToDeg(fit.course_change_rad));
+    EXPECT_TRUE(fit.conclusive);
+    // Measured: X-8 0.91 +/- 0.03 (aerobatics, wind), Thor 0.99 +/- 0.05.
+    EXPECT_GT(fit.gain, 0.8) << fit.gain_sigma;
+    EXPECT_LT(fit.gain, 1.2) << fit.gain_sigma;
+    for (const std::string& w : f.warnings)
+      EXPECT_EQ(w.find("GNSS course"), std::string::npos) << w;
+  }
+}
+
+}  // namespace
+}  // namespace driftlab::io
