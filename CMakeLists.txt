@@ -34,6 +34,11 @@ endif()
 if(DRIFTLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen stops trusting malloc's 16-byte alignment under ASan and switches to its own aligned
+  # allocator, while Debian's libceres (not instrumented) keeps plain malloc: an Eigen matrix
+  # allocated inside Ceres and freed here (ceres::GradientChecker's results) is then a false
+  # heap-buffer-overflow. ASan's malloc is 16-byte aligned on x86-64, so keep Eigen's default.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 # --- core library: Eigen and yaml-cpp only -------------------------------------------------
