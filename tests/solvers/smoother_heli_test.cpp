@@ -26,6 +26,9 @@ SmootherOptions HeliOptions(const sim::Scenario& sc) {
   o.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
   o.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
   o.prior_heading_sigma_deg = 0.5;  // an initial heading from GNSS track or a compass
+  // ceres::Covariance for the reported sigmas, so the block elimination (computed beside it,
+  // the default elsewhere) is checked against it below.
+  o.covariance = SmootherCovariance::kCeres;
   return o;
 }
 

@@ -39,7 +39,7 @@ TEST(SmootherOptions, ReadsEveryKey) {
       " prior_heading_sigma_deg: 0.6, prior_drift_sigma_deg_per_h: 10, "
       " prior_accel_bias_sigma_mps2: 0.01, robust_loss: cauchy, robust_loss_scale: 2.5,"
       " max_iterations: 4, drift_tolerance_deg_per_h: 0.01, step_tolerance_sigma: 0.1,"
-      " max_attitude_step_deg: 3, covariance: elimination,"
+      " max_attitude_step_deg: 3, covariance: ceres,"
       " solver: {max_num_iterations: 20, function_tolerance: 1e-8, gradient_tolerance: 1e-12,"
       " parameter_tolerance: 1e-10, initial_trust_region_radius: 1e6, num_threads: 2}}");
   EXPECT_EQ(o.model, ErrorModelKind::kPaper);
@@ -47,7 +47,7 @@ TEST(SmootherOptions, ReadsEveryKey) {
   EXPECT_TRUE(o.accel_bias_states);
   EXPECT_EQ(o.process_noise, SmootherProcessNoise::kZero);
   EXPECT_EQ(o.robust_loss, SmootherRobustLoss::kCauchy);
-  EXPECT_EQ(o.covariance, SmootherCovariance::kElimination);
+  EXPECT_EQ(o.covariance, SmootherCovariance::kCeres);
   EXPECT_DOUBLE_EQ(o.robust_loss_scale, 2.5);
   EXPECT_EQ(o.max_iterations, 4);
   EXPECT_DOUBLE_EQ(o.max_attitude_step_deg, 3.0);
@@ -78,7 +78,7 @@ TEST(SmootherOptions, DefaultsAreValidAndAnEmptySectionKeepsThem) {
   EXPECT_TRUE(o.Validate(&why)) << why;
   EXPECT_EQ(o.process_noise, SmootherProcessNoise::kFromImu);
   EXPECT_EQ(o.robust_loss, SmootherRobustLoss::kHuber);
-  EXPECT_EQ(o.covariance, SmootherCovariance::kCeres);
+  EXPECT_EQ(o.covariance, SmootherCovariance::kElimination);
   EXPECT_EQ(o.prior_drift_sigma_deg_per_h, 0.0);  // no drift prior unless asked
 }
 

@@ -16,9 +16,9 @@ enum class SmootherProcessNoise {
   kZero,     ///< Q = 0: only e_0 and the constant drifts are unknown (the design card's fit)
 };
 
-/// How the uncertainty of the drifts and e_0 is computed: ceres::Covariance (SPARSE_QR on
-/// SuiteSparse; default), or the O(N) block elimination of J^T J along the chain (the same
-/// numbers to 1e-6, several times faster on long flights).
+/// How the uncertainty of the drifts and e_0 is computed: the O(N) block elimination of J^T J
+/// along the chain (default), or ceres::Covariance (SPARSE_QR on SuiteSparse): the same numbers
+/// to 1e-6 (tested), the elimination several times faster (0.3 s against 1.5-2.1 s on an hour).
 enum class SmootherCovariance { kCeres, kElimination };
 
 /// Robust loss on the whitened GNSS velocity residual (scale in sigmas of that residual).
@@ -70,7 +70,7 @@ struct SmootherOptions {
   /// the heading / east-drift valley; inactive at the final, converged solve.
   double max_attitude_step_deg = 2.0;
 
-  SmootherCovariance covariance = SmootherCovariance::kCeres;
+  SmootherCovariance covariance = SmootherCovariance::kElimination;
   SmootherSolverOptions solver;
 
   /// The error model the smoother linearises with (noise densities in SI, constant drifts).
