@@ -47,7 +47,6 @@ void AddBenchCommand(CLI::App& app) {
   cmd->callback([args]() {
     sim::Scenario sc = sim::LoadScenario(args->scenario);
     // Repeat the profile's segments until the flight is long enough, then cut the last leg.
-    const double one = sc.profile.DurationS();
     const auto segments = sc.profile.segments;
     while (sc.profile.DurationS() < args->hours * 3600.0 - 1e-6)
       sc.profile.segments.insert(sc.profile.segments.end(), segments.begin(), segments.end());
@@ -60,7 +59,6 @@ void AddBenchCommand(CLI::App& app) {
       }
       sc.profile.segments.pop_back();
     }
-    (void)one;
     std::fprintf(stderr, "bench: simulating %.2f h of %s at %.0f Hz IMU...\n",
                  sc.profile.DurationS() / 3600.0, sc.name.c_str(), sc.imu.rate_hz);
     auto t = std::chrono::steady_clock::now();
@@ -72,13 +70,18 @@ void AddBenchCommand(CLI::App& app) {
     std::printf(
         "driftlab bench: %s, %.2f flight-hours, %zu IMU samples (%.0f Hz), %zu GNSS epochs\n",
         sc.name.c_str(), hours, flight.imu.size(), sc.imu.rate_hz, flight.gnss.size());
-    std::printf("  %-34s %10.3f s\n", "simulate", t_sim);
+    // The peak resident memory only grows: the figure after each step says what that step
+    // (or an earlier one) needed at most.
+    std::printf("  %-34s %10s     %-42s %s\n", "step", "wall", "", "peak RSS so far");
+    std::printf("  %-34s %10.3f s   %-42s %7.0f MB\n", "simulate", t_sim, "", PeakRssMb());
     t = std::chrono::steady_clock::now();
     const FreeInertialResult fi = RunFreeInertial(flight, Vec3::Zero(), false);
     const double t_mech = Seconds(t);
-    std::printf("  %-34s %10.3f s   %.2f M samples/s  (%.4f s per flight-hour)\n",
-                "free-inertial run (mechanization)", t_mech, flight.imu.size() / t_mech / 1e6,
-                t_mech / hours);
+    char what[128];
+    std::snprintf(what, sizeof what, "%.2f M samples/s, %.4f s per flight-hour",
+                  flight.imu.size() / t_mech / 1e6, t_mech / hours);
+    std::printf("  %-34s %10.3f s   %-42s %7.0f MB\n", "free-inertial run (mechanization)", t_mech,
+                what, PeakRssMb());
     (void)fi;
     std::vector<std::unique_ptr<DriftEstimator>> estimators;
     for (const std::string& m : args->methods) {
@@ -92,8 +95,10 @@ void AddBenchCommand(CLI::App& app) {
       t = std::chrono::steady_clock::now();
       const DriftEstimate d = e->Run(flight);
       const double s = Seconds(t);
-      std::printf("  %-34s %10.3f s   (%.3f s per flight-hour, %.0fx real time)\n",
-                  ("estimate " + m).c_str(), s, s / hours, hours * 3600.0 / s);
+      std::snprintf(what, sizeof what, "%.3f s per flight-hour, %.0fx real time", s / hours,
+                    hours * 3600.0 / s);
+      std::printf("  %-34s %10.3f s   %-42s %7.0f MB\n", ("estimate " + m).c_str(), s, what,
+                  PeakRssMb());
       (void)d;
       estimators.push_back(std::move(e));
     }
@@ -101,9 +106,10 @@ void AddBenchCommand(CLI::App& app) {
     flight.compare.methods.clear();
     const ComparisonResult r = RunComparison(flight, estimators);
     const double t_cmp = Seconds(t);
-    std::printf("  %-34s %10.3f s   (%.3f s per flight-hour, %.0fx real time)\n",
-                "compare (all of the above + re-runs)", t_cmp, t_cmp / hours,
-                hours * 3600.0 / t_cmp);
+    std::snprintf(what, sizeof what, "%.3f s per flight-hour, %.0fx real time", t_cmp / hours,
+                  hours * 3600.0 / t_cmp);
+    std::printf("  %-34s %10.3f s   %-42s %7.0f MB\n", "compare (all of the above + re-runs)",
+                t_cmp, what, PeakRssMb());
     std::printf("  %-34s %10.1f MB\n", "peak resident memory", PeakRssMb());
     (void)r;
   });
