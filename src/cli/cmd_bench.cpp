@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <set>
 #include <string>
 
 #include "commands.h"
@@ -72,15 +73,15 @@ void AddBenchCommand(CLI::App& app) {
         sc.name.c_str(), hours, flight.imu.size(), sc.imu.rate_hz, flight.gnss.size());
     // The peak resident memory only grows: the figure after each step says what that step
     // (or an earlier one) needed at most.
-    std::printf("  %-34s %10s     %-42s %s\n", "step", "wall", "", "peak RSS so far");
-    std::printf("  %-34s %10.3f s   %-42s %7.0f MB\n", "simulate", t_sim, "", PeakRssMb());
+    std::printf("  %-36s %10s     %-42s %s\n", "step", "wall", "", "peak RSS so far");
+    std::printf("  %-36s %10.3f s   %-42s %7.0f MB\n", "simulate", t_sim, "", PeakRssMb());
     t = std::chrono::steady_clock::now();
     const FreeInertialResult fi = RunFreeInertial(flight, Vec3::Zero(), false);
     const double t_mech = Seconds(t);
     char what[128];
     std::snprintf(what, sizeof what, "%.2f M samples/s, %.4f s per flight-hour",
                   flight.imu.size() / t_mech / 1e6, t_mech / hours);
-    std::printf("  %-34s %10.3f s   %-42s %7.0f MB\n", "free-inertial run (mechanization)", t_mech,
+    std::printf("  %-36s %10.3f s   %-42s %7.0f MB\n", "free-inertial run (mechanization)", t_mech,
                 what, PeakRssMb());
     (void)fi;
     std::vector<std::unique_ptr<DriftEstimator>> estimators;
@@ -89,7 +90,7 @@ void AddBenchCommand(CLI::App& app) {
       try {
         e = MakeEstimator(m);
       } catch (const InputError&) {
-        std::printf("  %-34s %10s\n", m.c_str(), "not built");
+        std::printf("  %-36s %10s\n", m.c_str(), "not built");
         continue;
       }
       t = std::chrono::steady_clock::now();
@@ -97,9 +98,20 @@ void AddBenchCommand(CLI::App& app) {
       const double s = Seconds(t);
       std::snprintf(what, sizeof what, "%.3f s per flight-hour, %.0fx real time", s / hours,
                     hours * 3600.0 / s);
-      std::printf("  %-34s %10.3f s   %-42s %7.0f MB\n", ("estimate " + m).c_str(), s, what,
+      std::printf("  %-36s %10.3f s   %-42s %7.0f MB\n", ("estimate " + m).c_str(), s, what,
                   PeakRssMb());
-      (void)d;
+      // Where the time went, for estimators that report it (the smoother: per stage).
+      std::string parts;
+      for (const auto& [key, value] : d.diagnostics.figures) {
+        static const std::set<std::string> kStages = {
+            "iterations", "linearize_s", "build_s", "solve_s", "covariance_s", "information_s"};
+        if (!kStages.count(key)) continue;
+        char part[64];
+        std::snprintf(part, sizeof part, "%s%s %.3g", parts.empty() ? "" : ", ", key.c_str(),
+                      value);
+        parts += part;
+      }
+      if (!parts.empty()) std::printf("  %-36s %s\n", "", parts.c_str());
       estimators.push_back(std::move(e));
     }
     t = std::chrono::steady_clock::now();
@@ -108,9 +120,9 @@ void AddBenchCommand(CLI::App& app) {
     const double t_cmp = Seconds(t);
     std::snprintf(what, sizeof what, "%.3f s per flight-hour, %.0fx real time", t_cmp / hours,
                   hours * 3600.0 / t_cmp);
-    std::printf("  %-34s %10.3f s   %-42s %7.0f MB\n", "compare (all of the above + re-runs)",
+    std::printf("  %-36s %10.3f s   %-42s %7.0f MB\n", "compare (all of the above + re-runs)",
                 t_cmp, what, PeakRssMb());
-    std::printf("  %-34s %10.1f MB\n", "peak resident memory", PeakRssMb());
+    std::printf("  %-36s %10.1f MB\n", "peak resident memory", PeakRssMb());
     (void)r;
   });
 }
