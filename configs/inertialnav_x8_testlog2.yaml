@@ -13,3 +13,7 @@ end_t_s: 580.0
 # (the default mode) with wide priors.
 kalman: {drift_sigma_deg_per_h: 3000, attitude_sigma_deg: 3, heading_sigma_deg: 10,
          velocity_sigma_mps: 1.0, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}
+# The smoother keeps its tactical defaults (ARW 0.005 deg/sqrt(h)): its sigmas are then
+# optimistic for this unit. A MEMS section (arw 1, vrw 1 m/s/sqrt(h), wide priors) gives sigmas
+# of 6-10 deg/h but a worse corrected free-inertial run (E/N RMS 54.7/10.0 m/s against
+# 9.0/25.8), so it is not set here.

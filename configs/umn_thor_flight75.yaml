@@ -1,7 +1,10 @@
 # UMN Thor flight 75 (10 Oct 2012): 50 Hz MEMS IMU (FRD), 1 Hz GPS NED velocity; airborne
 # about 211-578 s. No independent truth: the figure of merit is how much each correction
 # reduces the free-inertial velocity error. The onboard 15-state EKF's gyro biases are shown
-# beside the estimates as an independent reference (not truth).
+# beside the estimates as an independent reference (not truth). Its p bias (-0.020 rad/s, i.e.
+# -0.020 on body y in RFU, all flight) is not borne out by the gyros themselves: the mean p on the
+# ground over 30-204 s (motor running) is -0.001 to +0.003 rad/s, and correcting the gyros with
+# the EKF's biases makes the free-inertial run worse (north RMS 383 m/s against 106 raw).
 # Initial state at 205 s (on the runway, just before the take-off roll): position and velocity
 # interpolated from the GPS, attitude from the onboard EKF (nav.csv) at that frame.
 name: umn_thor_flight75
@@ -16,3 +19,7 @@ end_t_s: 585.0
 # (the default mode) with wide priors.
 kalman: {drift_sigma_deg_per_h: 3000, attitude_sigma_deg: 3, heading_sigma_deg: 10,
          velocity_sigma_mps: 1.0, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}
+# The smoother keeps its tactical defaults (ARW 0.005 deg/sqrt(h)): its sigmas are then
+# optimistic for this unit. A MEMS section (arw 1, vrw 1 m/s/sqrt(h), wide priors) gives sigmas
+# of 5-8 deg/h but a worse corrected free-inertial run (E/N RMS 127.5/22.2 m/s against
+# 106.6/6.7), so it is not set here.
