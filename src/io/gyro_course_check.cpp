@@ -46,7 +46,9 @@ GyroCourseFit FitGyroToGnssCourse(const std::vector<ImuSample>& imu,
     }
     // The gyros over (a, b]: rotation about the specific-force direction (the body's "up" in
     // coordinated flight), divided by the cosine of the bank, which the load factor gives
-    // (|f| = g / cos(bank) in a level coordinated turn).
+    // (|f| = g / cos(bank) in a level coordinated turn). An IMU sample belongs to the interval
+    // its end time falls in; an interval without one (GNSS faster than the IMU) leaves its
+    // rotation to the next interval's sample, in the same window but at its border.
     while (k < imu.size() && imu[k].t_ns <= a.t_ns) ++k;
     Vec3 dtheta = Vec3::Zero(), dvel = Vec3::Zero();
     size_t j = k;
@@ -54,14 +56,13 @@ GyroCourseFit FitGyroToGnssCourse(const std::vector<ImuSample>& imu,
       dtheta += imu[j].dtheta_b;
       dvel += imu[j].dvel_b;
     }
-    if (j == k || dvel.norm() < 1e-6) {  // no IMU data inside, or free fall
-      w = Window{};
-      start = i;
-      continue;
+    const double imu_dt =
+        j > k ? DtSeconds(k > 0 ? imu[k - 1].t_ns : a.t_ns, imu[j - 1].t_ns) : 0.0;
+    if (imu_dt > 0.0 && dvel.norm() > 1e-6) {  // else no IMU sample ends here, or free fall
+      const double load_factor =
+          std::clamp(dvel.norm() / (kStandardGravityMps2 * imu_dt), 1.0, o.max_load_factor);
+      w.dpsi_rad += -dtheta.dot(dvel.normalized()) * load_factor;
     }
-    const double load_factor =
-        std::clamp(dvel.norm() / (kStandardGravityMps2 * dt), 1.0, o.max_load_factor);
-    w.dpsi_rad += -dtheta.dot(dvel.normalized()) * load_factor;
     w.dchi_rad += WrapPi(Course(b) - Course(a));
     w.dt_s += dt;
     if (w.dt_s >= o.window_s) {

@@ -56,6 +56,24 @@ TEST(GyroCourseCheck, AConstantGyroBiasGoesIntoTheOffsetNotTheGain) {
   EXPECT_NEAR(fit.offset_radps, -bias_radps, 0.05 * bias_radps);
 }
 
+TEST(GyroCourseCheck, GnssFasterThanTheImuStillGivesAGainOfAboutOne) {
+  sim::Scenario sc = test::TwentyMinuteHeli(10.0);
+  sc.imu.rate_hz = 10;
+  Flight f = sim::ToFlight(sim::Simulate(sc, {}));
+  // Merge IMU pairs into 5 Hz increments: every other GNSS interval has no IMU sample ending in
+  // it.
+  std::vector<ImuSample> merged;
+  for (size_t k = 1; k < f.imu.size(); k += 2) {
+    ImuSample s = f.imu[k];
+    s.dtheta_b += f.imu[k - 1].dtheta_b;
+    s.dvel_b += f.imu[k - 1].dvel_b;
+    merged.push_back(s);
+  }
+  const GyroCourseFit fit = FitGyroToGnssCourse(merged, f.gnss);
+  EXPECT_TRUE(fit.conclusive);
+  EXPECT_NEAR(fit.gain, 1.0, 0.03) << fit.gain_sigma;
+}
+
 TEST(GyroCourseCheck, AStraightFlightIsNotJudged) {
   sim::Scenario sc = test::HeliScenario();
   sc.profile = test::StraightProfile(600.0, 50.0);
