@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/estimators/gate_lockout.h"
 #include "driftlab/estimators/kalman_rts.h"
 #include "driftlab/estimators/kalman_track.h"
 #include "driftlab/estimators/kalman_update.h"
@@ -21,7 +22,7 @@ class ClosedLoopFilter : public InsObserver {
         out_(out),
         n_(o.ErrorModel().num_states()),
         prop_(o.ErrorModel(), o.propagation_interval_s),
-        gate_(o.GateChi2()) {
+        gate_(o.GateChi2(), o.max_gate_lockout_s) {
     x_ = ErrVec::Zero(n_);
     x_filt_last_ = x_;
     P_ = o.InitialCovariance();
@@ -96,7 +97,13 @@ class ClosedLoopFilter : public InsObserver {
       tr.max_abs_mismatch_mps = std::max(tr.max_abs_mismatch_mps, z.cwiseAbs().maxCoeff());
       const double s = opt_.gnss_sigma_v_mps > 0.0 ? opt_.gnss_sigma_v_mps : g->sigma_v_mps;
       const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * s * s;
-      InnovationSample in = KalmanVelocityUpdate(z, R, gate_, &x_, &P_);
+      const double gate = gate_.GateAt(t_ns);
+      // A lock-out says P no longer describes the errors: add the prior back (the textbook
+      // re-initialisation of the covariance) before the ungated update.
+      if (gate != opt_.GateChi2()) P_ += opt_.InitialCovariance();
+      InnovationSample in = KalmanVelocityUpdate(z, R, gate, &x_, &P_);
+      gate_.Record(t_ns, in.used);
+      tr.forced_updates = gate_.forced_updates();
       in.t_ns = t_ns;
       if (in.used) {
         ++tr.updates;
@@ -139,7 +146,7 @@ class ClosedLoopFilter : public InsObserver {
   KalmanTrack* out_;
   const int n_;
   ErrorModelPropagator prop_;
-  const double gate_;
+  GateLockout gate_;
   ErrVec x_, x_filt_last_;
   ErrMat P_;
   Vec3 drift_total_b_ = Vec3::Zero();

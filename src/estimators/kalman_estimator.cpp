@@ -58,10 +58,12 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   dg.updates = tr.updates;
   dg.rejected = tr.rejected;
   dg.innovations = tr.innovations;
+  // Mean NIS of the gated updates (an update forced after a lock-out is far outside the gate
+  // by construction and would swamp the consistency figure).
   double nis_sum = 0.0;
   long nis_n = 0;
   for (const InnovationSample& in : tr.innovations)
-    if (in.used) {
+    if (in.used && !(in.nis > o.GateChi2())) {
       nis_sum += in.nis;
       ++nis_n;
     }
@@ -112,6 +114,12 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   if (tr.rejected > 0)
     dg.notes.push_back(
         Fmt("%ld of %ld GNSS epochs rejected by the chi-square gate", tr.rejected, tr.gnss_epochs));
+  dg.figures.push_back({"gate_lockout_updates", static_cast<double>(tr.forced_updates)});
+  if (tr.forced_updates > 0)
+    dg.notes.push_back(
+        Fmt("%ld GNSS epochs taken ungated after %.3g s of consecutive "
+            "rejections (max_gate_lockout_s): the INS had run away from the GNSS",
+            tr.forced_updates, o.max_gate_lockout_s));
   if (smooth_)
     dg.notes.push_back(
         "kalman_rts: RTS-smoothed history; with constant drifts it is flat at the final "

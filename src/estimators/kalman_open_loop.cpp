@@ -21,6 +21,7 @@ KalmanTrack RunKalmanOpenLoop(const Flight& flight, const KalmanOptions& o, bool
   const int n = lin.num_states();
   LinearKalmanOptions ko;
   ko.gate_chi2 = o.GateChi2();
+  ko.max_gate_lockout_s = o.max_gate_lockout_s;
   ko.smooth = smooth;
   const LinearKalmanResult r = RunLinearKalman(lin, ErrVec::Zero(n), o.InitialCovariance(), ko);
 
@@ -50,6 +51,7 @@ KalmanTrack RunKalmanOpenLoop(const Flight& flight, const KalmanOptions& o, bool
   tr.innovations = r.innovations;
   tr.updates = r.updates;
   tr.rejected = r.rejected;
+  tr.forced_updates = r.forced_updates;
   if (N > 0) {
     tr.x_final = r.x_filt.back();
     tr.P_final = r.P_filt.back();

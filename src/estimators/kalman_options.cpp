@@ -54,6 +54,8 @@ bool KalmanOptions::Validate(std::string* why) const {
   if (!(max_prediction_gap_s > 0.0 && finite(max_prediction_gap_s)))
     return fail("max_prediction_gap_s must be > 0");
   if (!(gate_chi2 >= 0.0)) return fail("gate_chi2 must be >= 0 (0 disables the gate)");
+  if (!(max_gate_lockout_s >= 0.0 && finite(max_gate_lockout_s)))
+    return fail("max_gate_lockout_s must be >= 0 (0: never take a measurement ungated)");
   if (!(history_interval_s >= 0.0 && finite(history_interval_s)))
     return fail("history_interval_s must be >= 0");
   const double positive[] = {drift_sigma_deg_per_h, attitude_sigma_deg, heading_sigma_deg,
@@ -86,6 +88,7 @@ void LoadKalmanOptions(io::YamlMap& m, KalmanOptions* o) {
   m.Get("propagation_interval_s", &o->propagation_interval_s);
   m.Get("max_prediction_gap_s", &o->max_prediction_gap_s);
   m.Get("gate_chi2", &o->gate_chi2);
+  m.Get("max_gate_lockout_s", &o->max_gate_lockout_s);
   m.Get("history_interval_s", &o->history_interval_s);
   m.Get("drift_sigma_deg_per_h", &o->drift_sigma_deg_per_h);
   m.Get("attitude_sigma_deg", &o->attitude_sigma_deg);

@@ -1,7 +1,9 @@
-// Plain linear Kalman filter (Joseph-form update, chi-square gate on the NIS) and RTS pass over a
-// LinearizedFlight. No tuning happens here: the model, noise and prior are all inputs.
+// Plain linear Kalman filter (Joseph-form update, chi-square gate on the NIS with a lock-out limit)
+// and RTS pass over a LinearizedFlight. No tuning happens here: the model, noise and prior are all
+// inputs.
 #include "driftlab/estimators/linear_kalman.h"
 
+#include "driftlab/estimators/gate_lockout.h"
 #include "driftlab/estimators/kalman_rts.h"
 #include "driftlab/estimators/kalman_update.h"
 
@@ -19,6 +21,7 @@ LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0
 
   ErrVec x = x0;
   ErrMat P = P0;
+  GateLockout gate(options.gate_chi2, options.max_gate_lockout_s);
   for (const LinearizedEpoch& e : lin.epochs) {
     // Prediction: x = A x, P = A P A^T + Qd.
     x = e.A * x;
@@ -27,7 +30,12 @@ LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0
     if (options.smooth) x_pred.push_back(x);
 
     if (e.has_measurement) {
-      InnovationSample in = KalmanVelocityUpdate(e.z, e.R, options.gate_chi2, &x, &P);
+      // After a lock-out P no longer describes the errors: add the prior back (re-initialise
+      // the covariance) before the ungated update.
+      const double g = gate.GateAt(e.t_ns);
+      if (g != options.gate_chi2) P += P0;
+      InnovationSample in = KalmanVelocityUpdate(e.z, e.R, g, &x, &P);
+      gate.Record(e.t_ns, in.used);
       in.t_ns = e.t_ns;
       if (in.used) {
         ++r.updates;
@@ -37,6 +45,7 @@ LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0
       r.innovations.push_back(in);
     }
     r.x_filt.push_back(x);
+    r.forced_updates = gate.forced_updates();
     r.P_filt.push_back(P);
   }
 

@@ -193,8 +193,9 @@ TEST(KalmanOutage, SigmasGrowNoUpdatesAndTheBoundsHold) {
 
 // GNSS latency 0.7 s in the data. With the latency applied (Flight.gnss[].t_ns = t_log - 0.7 s)
 // the bounds hold; comparing at the logging time instead puts the turn accelerations (2.6 m/s^2
-// x 0.7 s = 1.8 m/s) into the mismatch: the gate rejects the turns, and what passes biases the
-// heading drift; without the gate the estimate is ruined.
+// x 0.7 s = 1.8 m/s) into the mismatch: the gate rejects the turns (long enough runs of them end
+// in an ungated update after the lock-out limit), and what passes biases the heading drift;
+// without the gate the estimate is ruined.
 TEST(KalmanLatency, LatencyCorrectedMeetsTheBoundsUncorrectedIsWorse) {
   sim::Scenario sc = test::HeliScenario();
   sc.gnss.latency_s = 0.7;
@@ -216,7 +217,9 @@ TEST(KalmanLatency, LatencyCorrectedMeetsTheBoundsUncorrectedIsWorse) {
       err_u.x(), err_u.y(), err_u.z(), eu.diagnostics.rejected, eu.diagnostics.gnss_epochs,
       ec.diagnostics.rejected);
   EXPECT_GT(err_u.norm(), 2.0 * err_c.norm());
-  EXPECT_GT(eu.diagnostics.rejected, 10 * ec.diagnostics.rejected + 1000);
+  EXPECT_GT(eu.diagnostics.rejected, 10 * ec.diagnostics.rejected);
+  EXPECT_GT(Figure(eu, "gate_lockout_updates"), 0.0);
+  EXPECT_EQ(Figure(ec, "gate_lockout_updates"), 0.0);
   EXPECT_GT(Figure(eu, "nis_mean"), Figure(ec, "nis_mean"));
 
   uncorrected.kalman.gate_chi2 = 0.0;  // no gate
@@ -228,8 +231,8 @@ TEST(KalmanLatency, LatencyCorrectedMeetsTheBoundsUncorrectedIsWorse) {
 }
 
 // Horizontal accelerometer biases (300 and -200 micro-g) in the data: without the extra states
-// the heading drift absorbs them and is ruined; with accel_bias_states the same model grows to 10
-// states, the bounds hold and the biases are recovered.
+// the drifts absorb them and are off by tens of their sigmas; with accel_bias_states the same
+// model grows to 10 states, the bounds hold and the biases are recovered.
 TEST(KalmanAccelBias, ExtraStatesAbsorbTheAccelerometerBias) {
   sim::Scenario sc = test::HeliScenario();
   sc.imu.accel_bias_mps2 = Vec3(0.003, -0.002, 0.0);
@@ -239,9 +242,11 @@ TEST(KalmanAccelBias, ExtraStatesAbsorbTheAccelerometerBias) {
   f.kalman.accel_bias_states = true;
   const DriftEstimate with = KalmanEstimator().Run(f);
   const Vec3 err0 = ErrorDegH(without, f);
-  std::printf("accel bias, 8 states: error [%.4f, %.4f, %.4f] deg/h\n", err0.x(), err0.y(),
-              err0.z());
-  EXPECT_GT(err0.cwiseAbs().maxCoeff(), 1.0);
+  const Vec3 sig0 = without.sigma_b * units::kRadPerSecToDegPerHour;
+  std::printf("accel bias, 8 states: error [%.4f, %.4f, %.4f] deg/h, sigma [%.4f, %.4f, %.4f]\n",
+              err0.x(), err0.y(), err0.z(), sig0.x(), sig0.y(), sig0.z());
+  EXPECT_GT(err0.cwiseQuotient(sig0).cwiseAbs().maxCoeff(), 10.0);
+  EXPECT_GT(err0.cwiseAbs().maxCoeff(), 10.0 * ErrorDegH(with, f).cwiseAbs().maxCoeff());
   EXPECT_EQ(Figure(with, "states"), 10.0);
   ExpectWithinBounds(with, f, "accel bias, 10 states");
   const Eigen::Vector2d b(Figure(with, "accel_bias_x_mps2"), Figure(with, "accel_bias_y_mps2"));

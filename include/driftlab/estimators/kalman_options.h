@@ -12,6 +12,8 @@
 //     propagation_interval_s: 0.1  # longest step of one discretisation of the error model
 //     max_prediction_gap_s: 1.0    # without GNSS, a prediction-only epoch this often
 //     gate_chi2: 13.8              # chi-square gate on the 2-dof NIS (0: no gating)
+//     max_gate_lockout_s: 5.0      # after this long of consecutive rejections, take the next
+//                                  # measurement ungated (0: never; estimators/gate_lockout.h)
 //     history_interval_s: 1.0      # spacing of the drift history (0: every epoch)
 //     drift_sigma_deg_per_h: 5.0   # initial 1-sigma of each gyro drift
 //     attitude_sigma_deg: 0.1      # initial 1-sigma of PhiE, PhiN (tilt)
@@ -41,7 +43,8 @@ struct KalmanOptions {
   bool accel_bias_states = false;
   double propagation_interval_s = 0.1;
   double max_prediction_gap_s = 1.0;
-  double gate_chi2 = 13.8;  ///< 99.9 % of chi-square with 2 dof; 0 disables
+  double gate_chi2 = 13.8;          ///< 99.9 % of chi-square with 2 dof; 0 disables
+  double max_gate_lockout_s = 5.0;  ///< consecutive rejections before an ungated update; 0 never
   double history_interval_s = 1.0;
 
   double drift_sigma_deg_per_h = 5.0;

@@ -42,6 +42,7 @@ struct KalmanTrack {
   std::vector<Vec3> sigma_phi_rad;                   // filtered 1-sigma of PhiE, PhiN, PhiUP
   std::vector<InnovationSample> innovations;
   long gnss_epochs = 0, updates = 0, rejected = 0;
+  long forced_updates = 0;  ///< of the updates, taken ungated after a gate lock-out
   /// Final accelerometer bias estimate [bx, by, 0] (m/s^2; NaN without accel_bias_states).
   Vec3 accel_bias_b = Vec3::Constant(kNaN);
   ErrVec x_final;  ///< final error state (open loop: the estimate; closed loop: pre-reset)

@@ -14,6 +14,9 @@ namespace driftlab {
 struct LinearKalmanOptions {
   /// Chi-square gate on the 2-dof NIS; infinity disables gating.
   double gate_chi2 = std::numeric_limits<double>::infinity();
+  /// After this long of consecutive rejections the next measurement is taken ungated
+  /// (estimators/gate_lockout.h); 0 = never.
+  double max_gate_lockout_s = 0.0;
   bool smooth = true;  ///< run the RTS backward pass
 };
 
@@ -23,6 +26,7 @@ struct LinearKalmanResult {
   std::vector<ErrMat> P_filt, P_smooth;
   std::vector<InnovationSample> innovations;  ///< one per measurement epoch
   long updates = 0, rejected = 0;
+  long forced_updates = 0;  ///< taken ungated after a gate lock-out
 };
 
 /// x0, P0: the prior at lin.t0_ns.
