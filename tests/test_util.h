@@ -6,6 +6,7 @@
 #include <string>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/estimators/smoother_options.h"
 #include "driftlab/ins/nav_state.h"
 #include "driftlab/sim/scenario.h"
 
@@ -46,6 +47,14 @@ inline sim::Scenario TwentyMinuteHeli(double gnss_rate_hz) {
   sc.imu.rate_hz = 50;
   sc.gnss.rate_hz = gnss_rate_hz;
   return sc;
+}
+
+/// Smoother options whose process noise is the scenario's own IMU noise (ARW, VRW).
+inline SmootherOptions SmootherNoiseOf(const sim::Scenario& sc) {
+  SmootherOptions o;
+  o.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
+  o.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
+  return o;
 }
 
 /// A straight-and-level (or stationary) profile of the given duration.

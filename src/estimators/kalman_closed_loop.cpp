@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "driftlab/core/earth.h"
-#include "driftlab/estimators/gate_lockout.h"
 #include "driftlab/estimators/kalman_rts.h"
 #include "driftlab/estimators/kalman_track.h"
 #include "driftlab/estimators/kalman_update.h"
@@ -25,7 +24,7 @@ class ClosedLoopFilter : public InsObserver {
         gate_(o.GateChi2(), o.max_gate_lockout_s) {
     x_ = ErrVec::Zero(n_);
     x_filt_last_ = x_;
-    P_ = o.InitialCovariance();
+    P_ = P0_ = o.InitialCovariance();
     prev_ns_ = last_epoch_ns_ = f.initial.t_ns;
     // RunInertial skips GNSS at or before the initial time; so do we.
     while (next_gnss_ < f.gnss.size() && f.gnss[next_gnss_].t_ns <= f.initial.t_ns) ++next_gnss_;
@@ -97,14 +96,8 @@ class ClosedLoopFilter : public InsObserver {
       tr.max_abs_mismatch_mps = std::max(tr.max_abs_mismatch_mps, z.cwiseAbs().maxCoeff());
       const double s = opt_.gnss_sigma_v_mps > 0.0 ? opt_.gnss_sigma_v_mps : g->sigma_v_mps;
       const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * s * s;
-      const double gate = gate_.GateAt(t_ns);
-      // A lock-out says P no longer describes the errors: add the prior back (the textbook
-      // re-initialisation of the covariance) before the ungated update.
-      if (gate != opt_.GateChi2()) P_ += opt_.InitialCovariance();
-      InnovationSample in = KalmanVelocityUpdate(z, R, gate, &x_, &P_);
-      gate_.Record(t_ns, in.used);
+      const InnovationSample in = KalmanVelocityUpdate(z, R, t_ns, P0_, &gate_, &x_, &P_);
       tr.forced_updates = gate_.forced_updates();
-      in.t_ns = t_ns;
       if (in.used) {
         ++tr.updates;
       } else {
@@ -147,6 +140,7 @@ class ClosedLoopFilter : public InsObserver {
   const int n_;
   ErrorModelPropagator prop_;
   GateLockout gate_;
+  ErrMat P0_;  ///< the prior, added back after a gate lock-out
   ErrVec x_, x_filt_last_;
   ErrMat P_;
   Vec3 drift_total_b_ = Vec3::Zero();

@@ -31,4 +31,14 @@ InnovationSample KalmanVelocityUpdate(const Eigen::Vector2d& z, const Eigen::Mat
   return in;
 }
 
+InnovationSample KalmanVelocityUpdate(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
+                                      TimeNs t_ns, const ErrMat& P0, GateLockout* gate, ErrVec* x,
+                                      ErrMat* P) {
+  if (gate->LockedOut(t_ns)) *P += P0;
+  InnovationSample in = KalmanVelocityUpdate(z, R, gate->GateAt(t_ns), x, P);
+  gate->Record(t_ns, in.used);
+  in.t_ns = t_ns;
+  return in;
+}
+
 }  // namespace driftlab

@@ -3,7 +3,6 @@
 // inputs.
 #include "driftlab/estimators/linear_kalman.h"
 
-#include "driftlab/estimators/gate_lockout.h"
 #include "driftlab/estimators/kalman_rts.h"
 #include "driftlab/estimators/kalman_update.h"
 
@@ -30,13 +29,7 @@ LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0
     if (options.smooth) x_pred.push_back(x);
 
     if (e.has_measurement) {
-      // After a lock-out P no longer describes the errors: add the prior back (re-initialise
-      // the covariance) before the ungated update.
-      const double g = gate.GateAt(e.t_ns);
-      if (g != options.gate_chi2) P += P0;
-      InnovationSample in = KalmanVelocityUpdate(e.z, e.R, g, &x, &P);
-      gate.Record(e.t_ns, in.used);
-      in.t_ns = e.t_ns;
+      const InnovationSample in = KalmanVelocityUpdate(e.z, e.R, e.t_ns, P0, &gate, &x, &P);
       if (in.used) {
         ++r.updates;
       } else {
@@ -45,9 +38,10 @@ LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0
       r.innovations.push_back(in);
     }
     r.x_filt.push_back(x);
-    r.forced_updates = gate.forced_updates();
     r.P_filt.push_back(P);
   }
+
+  r.forced_updates = gate.forced_updates();
 
   if (options.smooth && N > 0) {
     std::vector<const ErrMat*> A(N), Qd(N);

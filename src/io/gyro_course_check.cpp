@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "driftlab/core/rotation.h"
 #include "driftlab/core/units.h"
 
 namespace driftlab::io {
 namespace {
 
 constexpr double kStandardGravityMps2 = 9.80665;
-
-double WrapPi(double a) { return std::remainder(a, 2.0 * units::kPi); }
 
 double Course(const GnssSample& g) { return std::atan2(g.v_n.x(), g.v_n.y()); }
 

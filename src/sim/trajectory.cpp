@@ -49,45 +49,30 @@ struct Profile {
 
 Profile Build(const MotionProfile& p) {
   Profile out;
-  double t = 0.0;
+  const std::vector<SegmentSpan> spans = SegmentSpans(p);
   double speed = p.speed_mps;
-  for (const Segment& s : p.segments) {
-    if (s.ramp_s <= 0.0) throw std::invalid_argument("segment ramp_s must be > 0");
-    double duration = 0.0;
+  for (size_t i = 0; i < p.segments.size(); ++i) {
+    const Segment& s = p.segments[i];
+    const double t = spans[i].t0_s, duration = spans[i].t1_s - spans[i].t0_s;
     switch (s.type) {
       case Segment::Type::kStraight:
-        duration = s.duration_s;
         break;
       case Segment::Type::kTurn: {
-        if (s.rate_deg_s <= 0.0) throw std::invalid_argument("turn rate_deg_s must be > 0");
         const double rate = units::DegToRad(s.rate_deg_s) * (s.angle_deg < 0 ? -1.0 : 1.0);
-        duration = std::abs(s.angle_deg) / s.rate_deg_s + s.ramp_s;
         out.turn.push_back({t, duration, s.ramp_s, rate});
         break;
       }
-      case Segment::Type::kClimb: {
-        if (s.rate_mps <= 0.0) throw std::invalid_argument("climb rate_mps must be > 0");
-        duration = std::abs(s.height_m) / s.rate_mps + s.ramp_s;
+      case Segment::Type::kClimb:
         out.climb.push_back({t, duration, s.ramp_s, s.height_m < 0 ? -s.rate_mps : s.rate_mps});
         break;
-      }
       case Segment::Type::kSpeed: {
-        if (s.accel_mps2 <= 0.0) throw std::invalid_argument("speed accel_mps2 must be > 0");
         const double dv = s.to_mps - speed;
-        duration = std::abs(dv) / s.accel_mps2 + s.ramp_s;
         out.accel.push_back({t, duration, s.ramp_s, dv < 0 ? -s.accel_mps2 : s.accel_mps2});
         speed = s.to_mps;
         break;
       }
     }
-    if (!(duration > 0.0)) throw std::invalid_argument("segment duration must be > 0");
-    if (s.type != Segment::Type::kStraight && duration < 2.0 * s.ramp_s)
-      throw std::invalid_argument("segment too short for its ramps (angle/height/speed change)");
-    t += duration;
   }
-  if (speed < 0.0) throw std::invalid_argument("ground speed must not be negative");
-  if (!out.climb.empty() && (p.speed_mps < 1.0 || speed < 1.0))
-    throw std::invalid_argument("climbs need a ground speed above 1 m/s");
   return out;
 }
 
@@ -148,31 +133,49 @@ TruthPoint Evaluate(const Profile& prof, double t, const State& y) {
 
 }  // namespace
 
-double MotionProfile::DurationS() const {
-  const Profile p = Build(*this);
-  double end = 0.0;
+std::vector<SegmentSpan> SegmentSpans(const MotionProfile& p) {
+  std::vector<SegmentSpan> spans;
+  spans.reserve(p.segments.size());
   double t = 0.0;
-  double speed = speed_mps;
-  for (const Segment& s : segments) {
+  double speed = p.speed_mps;
+  bool climbs = false;
+  for (const Segment& s : p.segments) {
+    if (s.ramp_s <= 0.0) throw std::invalid_argument("segment ramp_s must be > 0");
+    double duration = 0.0;
     switch (s.type) {
       case Segment::Type::kStraight:
-        t += s.duration_s;
+        duration = s.duration_s;
         break;
       case Segment::Type::kTurn:
-        t += std::abs(s.angle_deg) / s.rate_deg_s + s.ramp_s;
+        if (s.rate_deg_s <= 0.0) throw std::invalid_argument("turn rate_deg_s must be > 0");
+        duration = std::abs(s.angle_deg) / s.rate_deg_s + s.ramp_s;
         break;
       case Segment::Type::kClimb:
-        t += std::abs(s.height_m) / s.rate_mps + s.ramp_s;
+        if (s.rate_mps <= 0.0) throw std::invalid_argument("climb rate_mps must be > 0");
+        duration = std::abs(s.height_m) / s.rate_mps + s.ramp_s;
+        climbs = true;
         break;
       case Segment::Type::kSpeed:
-        t += std::abs(s.to_mps - speed) / s.accel_mps2 + s.ramp_s;
+        if (s.accel_mps2 <= 0.0) throw std::invalid_argument("speed accel_mps2 must be > 0");
+        duration = std::abs(s.to_mps - speed) / s.accel_mps2 + s.ramp_s;
         speed = s.to_mps;
         break;
     }
-    end = t;
+    if (!(duration > 0.0)) throw std::invalid_argument("segment duration must be > 0");
+    if (s.type != Segment::Type::kStraight && duration < 2.0 * s.ramp_s)
+      throw std::invalid_argument("segment too short for its ramps (angle/height/speed change)");
+    spans.push_back({t, t + duration});
+    t += duration;
   }
-  (void)p;
-  return end;
+  if (speed < 0.0) throw std::invalid_argument("ground speed must not be negative");
+  if (climbs && (p.speed_mps < 1.0 || speed < 1.0))
+    throw std::invalid_argument("climbs need a ground speed above 1 m/s");
+  return spans;
+}
+
+double MotionProfile::DurationS() const {
+  const std::vector<SegmentSpan> spans = SegmentSpans(*this);
+  return spans.empty() ? 0.0 : spans.back().t1_s;
 }
 
 TrajectoryOutput GenerateTrajectory(const MotionProfile& profile, double imu_rate_hz,

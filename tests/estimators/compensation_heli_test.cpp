@@ -40,14 +40,11 @@ struct Window {
 /// The non-straight segments of a profile, [t0, t1) in s.
 std::vector<Window> Manoeuvres(const sim::MotionProfile& p) {
   std::vector<Window> w;
-  double t = 0.0;
-  for (const sim::Segment& s : p.segments) {
-    double d = s.duration_s;
-    if (s.type == sim::Segment::Type::kTurn) d = std::abs(s.angle_deg) / s.rate_deg_s + s.ramp_s;
-    if (s.type == sim::Segment::Type::kClimb) d = std::abs(s.height_m) / s.rate_mps + s.ramp_s;
-    if (s.type != sim::Segment::Type::kStraight)
-      w.push_back({t, t + d, s.type == sim::Segment::Type::kTurn});
-    t += d;
+  const std::vector<sim::SegmentSpan> spans = sim::SegmentSpans(p);
+  for (size_t i = 0; i < p.segments.size(); ++i) {
+    const sim::Segment::Type type = p.segments[i].type;
+    if (type != sim::Segment::Type::kStraight)
+      w.push_back({spans[i].t0_s, spans[i].t1_s, type == sim::Segment::Type::kTurn});
   }
   return w;
 }

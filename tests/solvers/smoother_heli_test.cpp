@@ -22,9 +22,7 @@ struct HeliRun {
 };
 
 SmootherOptions HeliOptions(const sim::Scenario& sc) {
-  SmootherOptions o;
-  o.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
-  o.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
+  SmootherOptions o = test::SmootherNoiseOf(sc);
   o.prior_heading_sigma_deg = 0.5;  // an initial heading from GNSS track or a compass
   // ceres::Covariance for the reported sigmas, so the block elimination (computed beside it,
   // the default elsewhere) is checked against it below.

@@ -24,9 +24,7 @@ TEST(SmootherIteration, ConvergesOnMemsClassDrifts) {
   sc.imu.gyro_drift_deg_per_h = Vec3(20.0, -30.0, 15.0);
   const sim::SimOutput sim = sim::Simulate(sc, {});
   const Flight flight = sim::ToFlight(sim);
-  SmootherOptions o;
-  o.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
-  o.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
+  SmootherOptions o = test::SmootherNoiseOf(sc);
 
   SmootherOptions one = o;
   one.max_iterations = 1;

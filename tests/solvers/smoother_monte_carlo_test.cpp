@@ -20,9 +20,7 @@ sim::Scenario TwentyMinuteHeli() { return test::TwentyMinuteHeli(2); }
 TEST(SmootherMonteCarlo, NeesOfTwentySeedsIsInsideTheChiSquareBand) {
   const sim::Scenario sc = TwentyMinuteHeli();
   ASSERT_NEAR(sc.profile.DurationS(), 1200.0, 1e-6);
-  SmootherOptions o;
-  o.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
-  o.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
+  SmootherOptions o = test::SmootherNoiseOf(sc);
   constexpr int kSeeds = 20;
   double nees_sum = 0.0;
   Vec3 mean_z = Vec3::Zero(), mean_z2 = Vec3::Zero();

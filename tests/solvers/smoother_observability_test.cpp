@@ -95,9 +95,7 @@ TEST(SmootherObservability, StationaryFlightWithoutHeadingPriorIsReported) {
   sc.gnss.rate_hz = 2;
   const sim::SimOutput sim = sim::Simulate(sc, {});
   const Flight flight = sim::ToFlight(sim);
-  SmootherOptions o;
-  o.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
-  o.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
+  SmootherOptions o = test::SmootherNoiseOf(sc);
   o.prior_heading_sigma_deg = 0.0;
   const SmootherRun none = RunSmoother(flight, o);
   o.prior_heading_sigma_deg = 5.0;

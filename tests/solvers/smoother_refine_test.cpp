@@ -42,9 +42,7 @@ TEST(SmootherRefinement, CorrectedLogAndSmoothedTrajectory) {
   sc.imu.rate_hz = 50;
   const sim::SimOutput sim = sim::Simulate(sc, {});
   const Flight flight = sim::ToFlight(sim);
-  SmootherOptions o;
-  o.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
-  o.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
+  SmootherOptions o = test::SmootherNoiseOf(sc);
   const SmootherRun run = RunSmoother(flight, o);
   ASSERT_TRUE(run.converged);
 

@@ -20,9 +20,7 @@ constexpr double kToDegH = units::kRadPerSecToDegPerHour;
 sim::Scenario TwentyMinuteHeli() { return test::TwentyMinuteHeli(5); }
 
 DriftEstimate Estimate(const sim::Scenario& sc, SmootherRobustLoss loss) {
-  SmootherOptions o;
-  o.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
-  o.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
+  SmootherOptions o = test::SmootherNoiseOf(sc);
   o.robust_loss = loss;
   const SmootherRun run = RunSmoother(sim::ToFlight(sim::Simulate(sc, {})), o);
   EXPECT_TRUE(run.converged);

@@ -16,6 +16,8 @@ class GateLockout {
   /// gate_chi2: the NIS gate (infinity: no gate); max_lockout_s <= 0: never force.
   GateLockout(double gate_chi2, double max_lockout_s);
 
+  /// Whether a measurement at t_ns ends a lock-out (it is then taken ungated).
+  bool LockedOut(TimeNs t_ns) const;
   /// The gate to apply to a measurement at t_ns.
   double GateAt(TimeNs t_ns) const;
   /// What happened to the measurement at t_ns (used: applied, whether gated or forced).

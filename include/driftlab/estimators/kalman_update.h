@@ -7,6 +7,7 @@
 #pragma once
 
 #include "driftlab/estimators/estimator.h"
+#include "driftlab/estimators/gate_lockout.h"
 #include "driftlab/ins/error_model.h"
 
 namespace driftlab {
@@ -15,5 +16,13 @@ namespace driftlab {
 /// The returned sample has t_ns = 0 (the caller stamps it) and used = whether it was applied.
 InnovationSample KalmanVelocityUpdate(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
                                       double gate_chi2, ErrVec* x, ErrMat* P);
+
+/// The same update behind a GateLockout, as both filters run it: a measurement that ends a
+/// lock-out is taken ungated after the prior P0 is added back to P (P no longer describes the
+/// errors: the re-initialisation of the covariance); the outcome is recorded in *gate. The
+/// returned sample is stamped with t_ns.
+InnovationSample KalmanVelocityUpdate(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
+                                      TimeNs t_ns, const ErrMat& P0, GateLockout* gate, ErrVec* x,
+                                      ErrMat* P);
 
 }  // namespace driftlab

@@ -37,6 +37,15 @@ struct MotionProfile {
   double DurationS() const;
 };
 
+/// When a segment starts and ends, s from the start of the profile.
+struct SegmentSpan {
+  double t0_s = 0.0, t1_s = 0.0;
+};
+
+/// The span of each segment (the durations the generator derives for turns, climbs and speed
+/// changes). Throws std::invalid_argument on a segment the generator cannot fly.
+std::vector<SegmentSpan> SegmentSpans(const MotionProfile& profile);
+
 /// Exact kinematic truth at one instant, with the body-frame rate and specific force.
 struct TruthPoint {
   NavState nav;
