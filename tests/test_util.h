@@ -2,12 +2,14 @@
 #pragma once
 
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 
 #include "driftlab/core/earth.h"
 #include "driftlab/estimators/smoother_options.h"
 #include "driftlab/ins/nav_state.h"
+#include "driftlab/io/strict_yaml.h"
 #include "driftlab/sim/scenario.h"
 
 namespace driftlab::test {
@@ -47,6 +49,19 @@ inline sim::Scenario TwentyMinuteHeli(double gnss_rate_hz) {
   sc.imu.rate_hz = 50;
   sc.gnss.rate_hz = gnss_rate_hz;
   return sc;
+}
+
+/// An estimator's options read from the YAML text of its section, as the flight loader reads
+/// them; throws InputError with every bad key ("test.yaml:line: section.key: ...").
+template <class Options>
+Options LoadOptionsSection(const std::string& yaml, const char* section,
+                           void (*load)(io::YamlMap&, Options*)) {
+  auto errors = std::make_shared<io::YamlErrors>("test.yaml");
+  io::YamlMap m(YAML::Load(yaml), section, errors);
+  Options o;
+  load(m, &o);
+  errors->ThrowIfAny();
+  return o;
 }
 
 /// Smoother options whose process noise is the scenario's own IMU noise (ARW, VRW).

@@ -187,12 +187,7 @@ TEST(CompensationLoop, K2IsDerivedForDamping0707) {
 // --- options -------------------------------------------------------------------------------
 
 CompensationOptions Load(const std::string& yaml) {
-  auto errors = std::make_shared<io::YamlErrors>("test.yaml");
-  io::YamlMap m(YAML::Load(yaml), "compensation", errors);
-  CompensationOptions o;
-  LoadCompensationOptions(m, &o);
-  errors->ThrowIfAny();
-  return o;
+  return test::LoadOptionsSection(yaml, "compensation", &LoadCompensationOptions);
 }
 
 TEST(CompensationOptions, DefaultsAndStrictLoading) {

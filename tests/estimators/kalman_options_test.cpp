@@ -8,17 +8,13 @@
 
 #include "driftlab/core/units.h"
 #include "driftlab/io/input_error.h"
+#include "test_util.h"
 
 namespace driftlab {
 namespace {
 
 KalmanOptions Load(const std::string& yaml) {
-  auto errors = std::make_shared<io::YamlErrors>("test.yaml");
-  io::YamlMap m(YAML::Load(yaml), "kalman", errors);
-  KalmanOptions o;
-  LoadKalmanOptions(m, &o);
-  errors->ThrowIfAny();
-  return o;
+  return test::LoadOptionsSection(yaml, "kalman", &LoadKalmanOptions);
 }
 
 std::string ErrorOf(const std::string& yaml) {

@@ -10,25 +10,19 @@
 #include "driftlab/core/units.h"
 #include "driftlab/io/input_error.h"
 #include "driftlab/solvers/smoother_estimator.h"
+#include "test_util.h"
 
 namespace driftlab {
 namespace {
 
 SmootherOptions Load(const std::string& yaml, std::string* errors = nullptr) {
-  auto err = std::make_shared<io::YamlErrors>("flight.yaml");
-  io::YamlMap m(YAML::Load(yaml), "smoother", err);
-  SmootherOptions o;
-  LoadSmootherOptions(m, &o);
-  if (errors) {
-    try {
-      err->ThrowIfAny();
-    } catch (const InputError& e) {
-      *errors = e.what();
-    }
-  } else {
-    EXPECT_NO_THROW(err->ThrowIfAny());
+  if (!errors) return test::LoadOptionsSection(yaml, "smoother", &LoadSmootherOptions);
+  try {
+    return test::LoadOptionsSection(yaml, "smoother", &LoadSmootherOptions);
+  } catch (const InputError& e) {
+    *errors = e.what();
   }
-  return o;
+  return SmootherOptions{};
 }
 
 TEST(SmootherOptions, ReadsEveryKey) {
