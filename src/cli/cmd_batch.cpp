@@ -78,7 +78,10 @@ void AddBatchCommand(CLI::App& app) {
           throw InputError(args->manifest, "two flights are named '" + flights[i].name +
                                                "': their folders would collide");
 
-    io::OutputDir dir(args->out);
+    std::vector<std::string> inputs = {args->manifest};
+    for (const Flight& f : flights)
+      inputs.insert(inputs.end(), f.input_files.begin(), f.input_files.end());
+    io::OutputDir dir(args->out, "batch", inputs);
     std::vector<CompareOutputs> outputs(flights.size());
     std::vector<std::string> failures(flights.size());
     std::atomic<size_t> next{0};

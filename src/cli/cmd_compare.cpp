@@ -32,7 +32,7 @@ void AddCompareCommand(CLI::App& app) {
   cmd->callback([args]() {
     Flight flight = io::LoadFlight(args->flight);
     if (!args->methods.empty()) flight.compare.methods = args->methods;
-    io::OutputDir dir(args->out);
+    io::OutputDir dir(args->out, "compare", flight.input_files);
     const CompareOutputs out = RunAndWriteComparison(flight, dir.temp_path(), !args->no_figures,
                                                      /*progress=*/true);
     dir.Commit();

@@ -34,7 +34,7 @@ void AddEstimateCommand(CLI::App& app) {
       if (args->method != "kalman") throw InputError("--smooth", "only applies to --method kalman");
       methods.push_back("kalman_rts");
     }
-    io::OutputDir dir(args->out);
+    io::OutputDir dir(args->out, "estimate", flight.input_files);
     Json summary;
     summary["flight"] = flight.name;
     summary["duration_s"] = flight.DurationS();

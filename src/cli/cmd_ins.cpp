@@ -32,6 +32,7 @@ void AddInsCommand(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     const Flight flight = io::LoadFlight(args->flight);
     for (const std::string& w : flight.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    io::OutputDir dir(args->out, "ins", flight.input_files);
     const auto t1 = std::chrono::steady_clock::now();
     Vec3 drift_b = Vec3::Zero();
     if (!args->drift.empty()) {
@@ -42,7 +43,6 @@ void AddInsCommand(CLI::App& app) {
     const FreeInertialResult r = RunFreeInertial(flight, drift_b);
     const auto t2 = std::chrono::steady_clock::now();
 
-    io::OutputDir dir(args->out);
     io::WriteNav(dir.File("nav.csv"), r.nav);
     io::WriteVelocityError(dir.File("velocity_error.csv"), r.velocity_error);
     nlohmann::ordered_json j;

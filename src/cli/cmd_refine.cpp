@@ -37,6 +37,7 @@ void AddRefineCommand(CLI::App& app) {
   cmd->callback([args]() {
 #if DRIFTLAB_HAVE_SOLVERS
     const Flight flight = io::LoadFlight(args->flight);
+    io::OutputDir dir(args->out, "refine", flight.input_files);
     std::fprintf(stderr, "refine: smoother on %s (%.0f s of flight)...\n", flight.name.c_str(),
                  flight.DurationS());
     const auto t0 = std::chrono::steady_clock::now();
@@ -46,7 +47,6 @@ void AddRefineCommand(CLI::App& app) {
     run.estimate.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    io::OutputDir dir(args->out);
     io::WriteImuIncrements(dir.File("imu.csv"), imu);
     io::WriteNav(dir.File("nav.csv"), nav);
     io::WriteDriftHistory(dir.File("drift.csv"), run.estimate.history);

@@ -27,8 +27,8 @@ void AddSimulateCommand(CLI::App& app) {
     opt.seed = args->seed >= 0 ? static_cast<std::uint64_t>(args->seed) : sc.seed;
     std::fprintf(stderr, "simulate: %s, %.0f s at %.0f Hz IMU, seed %lu\n", sc.name.c_str(),
                  sc.profile.DurationS(), sc.imu.rate_hz, static_cast<unsigned long>(opt.seed));
+    io::OutputDir dir(args->out, "simulate", {args->scenario});
     const sim::SimOutput out = sim::Simulate(sc, opt);
-    io::OutputDir dir(args->out);
     sim::WriteSimulation(out, dir.temp_path());
     dir.Commit();
     std::printf("wrote %s/{imu.csv,gnss.csv,truth.csv,flight.yaml}: %zu IMU, %zu GNSS epochs\n",

@@ -4,8 +4,10 @@
 
 #include "commands.h"
 #include "driftlab/io/input_error.h"
+#include "driftlab/io/output_dir.h"
 
 int main(int argc, char** argv) {
+  driftlab::io::InstallSignalCleanup();
   CLI::App app{
       "driftlab: estimate and compensate SINS gyro zero drifts from GNSS velocity and compare "
       "estimators on one flight"};

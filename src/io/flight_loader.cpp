@@ -183,6 +183,9 @@ Flight LoadFlight(const std::string& yaml_path) {
       top.Error("onboard_gyro_bias", "file '" + onboard_file + "' does not exist");
   }
   errors->ThrowIfAny();
+  for (const std::string* p : std::initializer_list<const std::string*>{
+           &yaml_path, &imu_file, &gnss_file, &truth_file, &onboard_file})
+    if (!p->empty()) f.input_files.push_back(*p);
 
   // --- data ---
   f.gnss_latency_s = gnss_opt.latency_s;

@@ -50,6 +50,9 @@ struct OnboardGyroBias {
 struct Flight {
   std::string name;
   std::string config_path;
+  /// Every file the flight was read from (the YAML, IMU, GNSS, truth, onboard log): a run
+  /// refuses an output folder that holds one of them.
+  std::vector<std::string> input_files;
   std::vector<ImuSample> imu;         ///< strictly after initial.t_ns, strictly increasing
   std::vector<GnssSample> gnss;       ///< sorted by time of validity, inside the IMU span
   std::vector<NavState> truth;        ///< optional
