@@ -10,6 +10,7 @@
 #include "driftlab/io/flight_loader.h"
 #include "driftlab/io/input_error.h"
 #include "driftlab/io/output_dir.h"
+#include "estimator_factory.h"
 
 namespace driftlab::cli {
 
@@ -31,7 +32,10 @@ void AddCompareCommand(CLI::App& app) {
   cmd->add_flag("--no-figures", args->no_figures, "skip the PNG figures and report.html");
   cmd->callback([args]() {
     Flight flight = io::LoadFlight(args->flight);
-    if (!args->methods.empty()) flight.compare.methods = args->methods;
+    if (!args->methods.empty()) {
+      CheckMethodList(args->methods, "--methods");
+      flight.compare.methods = args->methods;
+    }
     io::OutputDir dir(args->out, "compare", flight.input_files);
     const CompareOutputs out = RunAndWriteComparison(flight, dir.temp_path(), !args->no_figures,
                                                      /*progress=*/true);

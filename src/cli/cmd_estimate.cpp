@@ -45,6 +45,8 @@ void AddEstimateCommand(CLI::App& app) {
                    flight.name.c_str(), flight.DurationS());
       const auto t0 = std::chrono::steady_clock::now();
       DriftEstimate e = est->Run(flight);
+      const std::string failure = NumericalFailure(e);
+      if (!failure.empty()) throw std::runtime_error(m + ": " + failure + "; nothing was written");
       e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       io::WriteDriftHistory(dir.File(m == methods.front() ? "drift.csv" : "drift_" + m + ".csv"),
                             e.history);

@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -29,6 +30,12 @@ void AddInsCommand(CLI::App& app) {
       ->delimiter(',')
       ->expected(3);
   cmd->callback([args]() {
+    // Checked before the flight is loaded: a bad number costs nothing.
+    for (double x : args->drift)
+      if (!(std::abs(x) <= units::kMaxDriftDegPerH))
+        throw InputError(
+            "--drift-deg-per-h",
+            "expected three finite numbers in [-1e5, 1e5] deg/h, got " + std::to_string(x));
     const auto t0 = std::chrono::steady_clock::now();
     const Flight flight = io::LoadFlight(args->flight);
     for (const std::string& w : flight.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());

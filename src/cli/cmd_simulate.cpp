@@ -20,7 +20,8 @@ void AddSimulateCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "output folder")->required();
-  cmd->add_option("--seed", args->seed, "random seed (default: the scenario's seed)");
+  cmd->add_option("--seed", args->seed, "random seed (default: the scenario's seed)")
+      ->check(CLI::Range(0L, 9000000000000000000L));
   cmd->callback([args]() {
     const sim::Scenario sc = sim::LoadScenario(args->scenario);
     sim::SimulateOptions opt;

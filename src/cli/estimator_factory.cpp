@@ -1,5 +1,7 @@
 #include "estimator_factory.h"
 
+#include <algorithm>
+
 #include "driftlab/estimators/compensation_estimator.h"
 #include "driftlab/estimators/kalman_estimator.h"
 #include "driftlab/io/input_error.h"
@@ -26,6 +28,19 @@ std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method) {
   for (const auto& m : KnownMethods()) known += (known.empty() ? "" : "|") + m;
   throw InputError("--method",
                    "unknown or unavailable method '" + method + "' (expected " + known + ")");
+}
+
+void CheckMethodList(const std::vector<std::string>& methods, const std::string& where) {
+  if (methods.empty()) throw InputError(where, "expected at least one method");
+  std::string known;
+  for (const std::string& k : KnownMethods()) known += (known.empty() ? "" : "|") + k;
+  for (size_t i = 0; i < methods.size(); ++i) {
+    const std::string& m = methods[i];
+    if (std::find(KnownMethods().begin(), KnownMethods().end(), m) == KnownMethods().end())
+      throw InputError(where, "unknown method " + QuoteForMessage(m) + " (expected " + known + ")");
+    for (size_t k = 0; k < i; ++k)
+      if (methods[k] == m) throw InputError(where, "method '" + m + "' is named twice");
+  }
 }
 
 }  // namespace driftlab::cli

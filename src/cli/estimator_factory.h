@@ -17,4 +17,8 @@ const std::vector<std::string>& KnownMethods();
 /// an unknown name.
 std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method);
 
+/// Throws InputError (naming `where`) when a list of methods is empty, names an unknown method
+/// or names one twice (it would run twice and write its columns twice).
+void CheckMethodList(const std::vector<std::string>& methods, const std::string& where);
+
 }  // namespace driftlab::cli

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "driftlab/core/units.h"
+
 namespace driftlab {
 
 namespace {
@@ -34,7 +36,7 @@ bool CompensationOptions::Validate(std::string* why) const {
 }
 
 void LoadCompensationOptions(io::YamlMap& m, CompensationOptions* o) {
-  m.Get("k1_per_s", &o->k1_per_s);
+  m.Get("k1_per_s", &o->k1_per_s, io::Range::Positive(10.0));
   if (m.Has("k2_per_m")) {
     double ignored = 0.0;
     m.Get("k2_per_m", &ignored);  // marks the key as read, so it is reported once, here
@@ -43,8 +45,8 @@ void LoadCompensationOptions(io::YamlMap& m, CompensationOptions* o) {
   std::string s = o->projection == DriftProjection::kHeadingOnly ? "heading_only" : "full";
   if (m.GetEnum("projection", {"full", "heading_only"}, &s))
     o->projection = s == "heading_only" ? DriftProjection::kHeadingOnly : DriftProjection::kFull;
-  m.Get("settle_s", &o->settle_s);
-  m.Get("gnss_gap_s", &o->gnss_gap_s);
+  m.Get("settle_s", &o->settle_s, io::Range::NonNegative(1.0e5));
+  m.Get("gnss_gap_s", &o->gnss_gap_s, io::Range::NonNegative(1.0e5));
   s = o->open_loop == OpenLoopFeedback::kZero     ? "zero"
       : o->open_loop == OpenLoopFeedback::kK1Zero ? "k1_zero"
                                                   : "hold";
@@ -53,9 +55,9 @@ void LoadCompensationOptions(io::YamlMap& m, CompensationOptions* o) {
                    : s == "k1_zero" ? OpenLoopFeedback::kK1Zero
                                     : OpenLoopFeedback::kHold;
   }
-  m.Get("hold_tau_s", &o->hold_tau_s);
-  m.Get("batch_s", &o->batch_s);
-  m.Get("history_rate_hz", &o->history_rate_hz);
+  m.Get("hold_tau_s", &o->hold_tau_s, io::Range::Positive(1.0e6));
+  m.Get("batch_s", &o->batch_s, io::Range::Positive(1.0e5));
+  m.Get("history_rate_hz", &o->history_rate_hz, io::Range::Closed(1.0e-3, 1000.0));
   s = o->history == CompensationHistory::kRaw ? "raw" : "running_mean";
   if (m.GetEnum("history", {"running_mean", "raw"}, &s))
     o->history = s == "raw" ? CompensationHistory::kRaw : CompensationHistory::kRunningMean;
@@ -63,11 +65,11 @@ void LoadCompensationOptions(io::YamlMap& m, CompensationOptions* o) {
   io::YamlMap mm = m.Child("manoeuvre");
   ManoeuvreOptions& d = o->manoeuvre;
   mm.Get("enabled", &d.enabled);
-  mm.Get("turn_rate_on_deg_s", &d.turn_rate_on_deg_s);
-  mm.Get("turn_rate_off_deg_s", &d.turn_rate_off_deg_s);
-  mm.Get("horiz_accel_on_mps2", &d.horiz_accel_on_mps2);
-  mm.Get("horiz_accel_off_mps2", &d.horiz_accel_off_mps2);
-  mm.Get("filter_tau_s", &d.filter_tau_s);
+  mm.Get("turn_rate_on_deg_s", &d.turn_rate_on_deg_s, io::Range::Positive(1000.0));
+  mm.Get("turn_rate_off_deg_s", &d.turn_rate_off_deg_s, io::Range::Positive(1000.0));
+  mm.Get("horiz_accel_on_mps2", &d.horiz_accel_on_mps2, io::Range::Positive(1000.0));
+  mm.Get("horiz_accel_off_mps2", &d.horiz_accel_off_mps2, io::Range::Positive(1000.0));
+  mm.Get("filter_tau_s", &d.filter_tau_s, io::Range::NonNegative(1.0e4));
   mm.CheckUnknown();
   m.CheckUnknown();
 }

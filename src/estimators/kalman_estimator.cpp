@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/kalman_track.h"
@@ -52,6 +53,9 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
     e.drift_b = d.back();
     e.sigma_b = s.back();
   }
+  // The filter estimates every axis: a NaN here is an overflow, never "not estimated".
+  const std::string failure = NumericalFailure(e, /*every_axis=*/true);
+  if (!failure.empty()) throw std::runtime_error(name() + ": " + failure);
 
   EstimatorDiagnostics& dg = e.diagnostics;
   dg.gnss_epochs = tr.gnss_epochs;

@@ -61,18 +61,18 @@ bool KalmanOptions::Validate(std::string* why) const {
   const double positive[] = {drift_sigma_deg_per_h, attitude_sigma_deg, heading_sigma_deg,
                              velocity_sigma_mps, accel_bias_sigma_mps2};
   for (double x : positive)
-    if (!(x > 0.0 && finite(x)))
+    if (!(x > 0.0 && x <= units::kMaxDriftDegPerH))
       return fail(
           "initial sigmas (drift_sigma_deg_per_h, attitude_sigma_deg, heading_sigma_deg, "
-          "velocity_sigma_mps, accel_bias_sigma_mps2) must be > 0");
+          "velocity_sigma_mps, accel_bias_sigma_mps2) must be in (0, 1e5]");
   const double nonneg[] = {arw_deg_per_sqrt_h, vrw_mps_per_sqrt_h, drift_rw_deg_per_h_per_sqrt_h,
                            accel_bias_rw_mps2_per_sqrt_h, gnss_sigma_v_mps};
   for (double x : nonneg)
-    if (!(x >= 0.0 && finite(x)))
+    if (!(x >= 0.0 && x <= 1.0e4))
       return fail(
           "noise densities (arw_deg_per_sqrt_h, vrw_mps_per_sqrt_h, "
           "drift_rw_deg_per_h_per_sqrt_h, accel_bias_rw_mps2_per_sqrt_h) and gnss_sigma_v_mps "
-          "must be >= 0");
+          "must be in [0, 1e4]");
   return true;
 }
 
@@ -85,21 +85,24 @@ void LoadKalmanOptions(io::YamlMap& m, KalmanOptions* o) {
   if (m.GetEnum("projection", {"full", "heading_only"}, &s))
     o->projection = s == "heading_only" ? DriftProjection::kHeadingOnly : DriftProjection::kFull;
   m.Get("accel_bias_states", &o->accel_bias_states);
-  m.Get("propagation_interval_s", &o->propagation_interval_s);
-  m.Get("max_prediction_gap_s", &o->max_prediction_gap_s);
-  m.Get("gate_chi2", &o->gate_chi2);
-  m.Get("max_gate_lockout_s", &o->max_gate_lockout_s);
-  m.Get("history_interval_s", &o->history_interval_s);
-  m.Get("drift_sigma_deg_per_h", &o->drift_sigma_deg_per_h);
-  m.Get("attitude_sigma_deg", &o->attitude_sigma_deg);
-  m.Get("heading_sigma_deg", &o->heading_sigma_deg);
-  m.Get("velocity_sigma_mps", &o->velocity_sigma_mps);
-  m.Get("accel_bias_sigma_mps2", &o->accel_bias_sigma_mps2);
-  m.Get("arw_deg_per_sqrt_h", &o->arw_deg_per_sqrt_h);
-  m.Get("vrw_mps_per_sqrt_h", &o->vrw_mps_per_sqrt_h);
-  m.Get("drift_rw_deg_per_h_per_sqrt_h", &o->drift_rw_deg_per_h_per_sqrt_h);
-  m.Get("accel_bias_rw_mps2_per_sqrt_h", &o->accel_bias_rw_mps2_per_sqrt_h);
-  m.Get("gnss_sigma_v_mps", &o->gnss_sigma_v_mps);
+  m.Get("propagation_interval_s", &o->propagation_interval_s, io::Range::Positive(60.0));
+  m.Get("max_prediction_gap_s", &o->max_prediction_gap_s, io::Range::Positive(1.0e5));
+  m.Get("gate_chi2", &o->gate_chi2, io::Range::NonNegative(1.0e6));
+  m.Get("max_gate_lockout_s", &o->max_gate_lockout_s, io::Range::NonNegative(1.0e6));
+  m.Get("history_interval_s", &o->history_interval_s, io::Range::NonNegative(1.0e5));
+  m.Get("drift_sigma_deg_per_h", &o->drift_sigma_deg_per_h,
+        io::Range::Positive(units::kMaxDriftDegPerH));
+  m.Get("attitude_sigma_deg", &o->attitude_sigma_deg, io::Range::Positive(90.0));
+  m.Get("heading_sigma_deg", &o->heading_sigma_deg, io::Range::Positive(180.0));
+  m.Get("velocity_sigma_mps", &o->velocity_sigma_mps, io::Range::Positive(1000.0));
+  m.Get("accel_bias_sigma_mps2", &o->accel_bias_sigma_mps2, io::Range::Positive(10.0));
+  m.Get("arw_deg_per_sqrt_h", &o->arw_deg_per_sqrt_h, io::Range::NonNegative(100.0));
+  m.Get("vrw_mps_per_sqrt_h", &o->vrw_mps_per_sqrt_h, io::Range::NonNegative(100.0));
+  m.Get("drift_rw_deg_per_h_per_sqrt_h", &o->drift_rw_deg_per_h_per_sqrt_h,
+        io::Range::NonNegative(1.0e4));
+  m.Get("accel_bias_rw_mps2_per_sqrt_h", &o->accel_bias_rw_mps2_per_sqrt_h,
+        io::Range::NonNegative(10.0));
+  m.Get("gnss_sigma_v_mps", &o->gnss_sigma_v_mps, io::Range::NonNegative(100.0));
   m.CheckUnknown();
 }
 

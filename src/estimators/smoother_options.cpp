@@ -77,16 +77,18 @@ void LoadSmootherOptions(io::YamlMap& m, SmootherOptions* o) {
   s = o->process_noise == SmootherProcessNoise::kZero ? "zero" : "from_imu";
   if (m.GetEnum("process_noise", {"from_imu", "zero"}, &s))
     o->process_noise = s == "zero" ? SmootherProcessNoise::kZero : SmootherProcessNoise::kFromImu;
-  m.Get("arw_deg_per_sqrt_h", &o->arw_deg_per_sqrt_h);
-  m.Get("vrw_mps_per_sqrt_h", &o->vrw_mps_per_sqrt_h);
-  m.Get("propagation_interval_s", &o->propagation_interval_s);
-  m.Get("max_prediction_gap_s", &o->max_prediction_gap_s);
+  m.Get("arw_deg_per_sqrt_h", &o->arw_deg_per_sqrt_h, io::Range::NonNegative(100.0));
+  m.Get("vrw_mps_per_sqrt_h", &o->vrw_mps_per_sqrt_h, io::Range::NonNegative(100.0));
+  m.Get("propagation_interval_s", &o->propagation_interval_s, io::Range::Positive(60.0));
+  m.Get("max_prediction_gap_s", &o->max_prediction_gap_s, io::Range::Positive(1.0e5));
 
-  m.Get("prior_velocity_sigma_mps", &o->prior_velocity_sigma_mps);
-  m.Get("prior_tilt_sigma_deg", &o->prior_tilt_sigma_deg);
-  m.Get("prior_heading_sigma_deg", &o->prior_heading_sigma_deg);
-  m.Get("prior_drift_sigma_deg_per_h", &o->prior_drift_sigma_deg_per_h);
-  m.Get("prior_accel_bias_sigma_mps2", &o->prior_accel_bias_sigma_mps2);
+  m.Get("prior_velocity_sigma_mps", &o->prior_velocity_sigma_mps, io::Range::NonNegative(1000.0));
+  m.Get("prior_tilt_sigma_deg", &o->prior_tilt_sigma_deg, io::Range::NonNegative(90.0));
+  m.Get("prior_heading_sigma_deg", &o->prior_heading_sigma_deg, io::Range::NonNegative(180.0));
+  m.Get("prior_drift_sigma_deg_per_h", &o->prior_drift_sigma_deg_per_h,
+        io::Range::NonNegative(units::kMaxDriftDegPerH));
+  m.Get("prior_accel_bias_sigma_mps2", &o->prior_accel_bias_sigma_mps2,
+        io::Range::NonNegative(10.0));
 
   s = o->robust_loss == SmootherRobustLoss::kNone
           ? "none"
@@ -96,12 +98,13 @@ void LoadSmootherOptions(io::YamlMap& m, SmootherOptions* o) {
                      : s == "cauchy" ? SmootherRobustLoss::kCauchy
                                      : SmootherRobustLoss::kHuber;
   }
-  m.Get("robust_loss_scale", &o->robust_loss_scale);
+  m.Get("robust_loss_scale", &o->robust_loss_scale, io::Range::Positive(1.0e6));
 
-  m.Get("max_iterations", &o->max_iterations);
-  m.Get("drift_tolerance_deg_per_h", &o->drift_tolerance_deg_per_h);
-  m.Get("step_tolerance_sigma", &o->step_tolerance_sigma);
-  m.Get("max_attitude_step_deg", &o->max_attitude_step_deg);
+  m.Get("max_iterations", &o->max_iterations, io::Range::Closed(1, 1000));
+  m.Get("drift_tolerance_deg_per_h", &o->drift_tolerance_deg_per_h,
+        io::Range::Positive(units::kMaxDriftDegPerH));
+  m.Get("step_tolerance_sigma", &o->step_tolerance_sigma, io::Range::NonNegative(1.0e6));
+  m.Get("max_attitude_step_deg", &o->max_attitude_step_deg, io::Range::NonNegative(180.0));
 
   s = o->covariance == SmootherCovariance::kElimination ? "elimination" : "ceres";
   if (m.GetEnum("covariance", {"ceres", "elimination"}, &s))
@@ -109,12 +112,13 @@ void LoadSmootherOptions(io::YamlMap& m, SmootherOptions* o) {
         s == "elimination" ? SmootherCovariance::kElimination : SmootherCovariance::kCeres;
 
   io::YamlMap sv = m.Child("solver");
-  sv.Get("max_num_iterations", &o->solver.max_num_iterations);
-  sv.Get("function_tolerance", &o->solver.function_tolerance);
-  sv.Get("gradient_tolerance", &o->solver.gradient_tolerance);
-  sv.Get("parameter_tolerance", &o->solver.parameter_tolerance);
-  sv.Get("initial_trust_region_radius", &o->solver.initial_trust_region_radius);
-  sv.Get("num_threads", &o->solver.num_threads);
+  sv.Get("max_num_iterations", &o->solver.max_num_iterations, io::Range::Closed(1, 1.0e5));
+  sv.Get("function_tolerance", &o->solver.function_tolerance, io::Range::NonNegative(1.0));
+  sv.Get("gradient_tolerance", &o->solver.gradient_tolerance, io::Range::NonNegative(1.0));
+  sv.Get("parameter_tolerance", &o->solver.parameter_tolerance, io::Range::NonNegative(1.0));
+  sv.Get("initial_trust_region_radius", &o->solver.initial_trust_region_radius,
+         io::Range::Positive(1.0e16));
+  sv.Get("num_threads", &o->solver.num_threads, io::Range::Closed(1, 256));
 
   sv.CheckUnknown();
   m.CheckUnknown();

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "driftlab/core/units.h"
 
@@ -53,6 +54,9 @@ ComparisonResult RunComparison(const Flight& flight,
     const auto t0 = std::chrono::steady_clock::now();
     m.estimate = est->Run(flight);
     m.estimate.method = est->name();
+    const std::string failure = NumericalFailure(m.estimate);
+    if (!failure.empty())
+      throw std::runtime_error(est->name() + ": " + failure + "; nothing was written");
     m.estimate.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -2,10 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "driftlab/io/input_error.h"
+#include "driftlab/io/input_file.h"
 
 namespace driftlab::io {
 namespace {
@@ -34,11 +36,14 @@ void Split(std::string_view line, std::vector<std::string_view>* out) {
 }  // namespace
 
 CsvReader::CsvReader(std::string path) : path_(std::move(path)) {
+  RequireRegularFile(path_);
   std::ifstream in(path_, std::ios::binary);
   if (!in) throw InputError(path_, "cannot open file (does it exist?)");
   std::ostringstream ss;
   ss << in.rdbuf();
   text_ = ss.str();
+  // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first column's name.
+  if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;
   if (text_.find('\0') != std::string::npos)
     throw InputError(path_, "binary data (NUL byte) in a file expected to be CSV text");
   // Header: the first non-empty line.
@@ -73,8 +78,8 @@ int CsvReader::Require(std::string_view name) const {
   if (i < 0) {
     std::string have;
     for (const auto& h : header_) have += (have.empty() ? "" : ",") + h;
-    throw InputError(path_ + ":1",
-                     "missing column '" + std::string(name) + "' (header is: " + have + ")");
+    throw InputError(path_ + ":1", "missing column '" + std::string(name) +
+                                       "' (header is: " + QuoteForMessage(have) + ")");
   }
   return i;
 }
@@ -116,13 +121,26 @@ double CsvReader::Number(int col) const {
   const char* end = f.data() + f.size();
   auto [ptr, ec] = std::from_chars(f.data(), end, v);
   if (f.empty() || ec != std::errc() || ptr != end) {
-    Fail("column '" + header_[col] + "': expected a number, got '" + std::string(f) + "'");
+    Fail("column '" + header_[col] + "': expected a number, got " + QuoteForMessage(f));
   }
   if (!std::isfinite(v)) {
-    Fail("column '" + header_[col] + "': expected a finite number, got '" + std::string(f) + "'");
+    Fail("column '" + header_[col] + "': expected a finite number, got " + QuoteForMessage(f));
   }
   return v;
 }
+
+double CsvReader::NumberIn(int col, double lo, double hi, const char* unit) const {
+  const double v = Number(col);
+  if (!(v >= lo && v <= hi)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "': %.6g %s is outside the accepted range [%.6g, %.6g] %s", v,
+                  unit, lo, hi, unit);
+    Fail("column '" + header_[col] + buf);
+  }
+  return v;
+}
+
+double CsvReader::Time(int col) const { return NumberIn(col, -kMaxAbsTimeS, kMaxAbsTimeS, "s"); }
 
 double CsvReader::NumberOr(int col, double fallback) const {
   if (col < 0 || fields_[col].empty()) return fallback;

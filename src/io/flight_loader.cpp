@@ -6,10 +6,12 @@
 #include <filesystem>
 
 #include "driftlab/core/units.h"
+#include "driftlab/io/csv_reader.h"
 #include "driftlab/io/gnss_reader.h"
 #include "driftlab/io/gyro_course_check.h"
 #include "driftlab/io/imu_reader.h"
 #include "driftlab/io/input_error.h"
+#include "driftlab/io/input_file.h"
 #include "driftlab/io/nav_io.h"
 #include "driftlab/io/onboard_reader.h"
 #include "driftlab/io/strict_yaml.h"
@@ -35,7 +37,10 @@ std::string Resolve(const std::string& yaml_path, const std::string& file) {
 }
 
 void CheckFile(YamlMap& m, const std::string& key, const std::string& path) {
-  if (!fs::exists(path)) m.Error(key, "file '" + path + "' does not exist");
+  const std::string why = WhyNotRegularFile(path);
+  if (!why.empty())
+    m.Error(key, "file '" + path + "' " +
+                     (why == "file does not exist" ? "does not exist" : "is " + why));
 }
 
 }  // namespace
@@ -57,13 +62,12 @@ Flight LoadFlight(const std::string& yaml_path) {
   imu.Require("file", &imu_file);
   imu.GetEnum("format", {"increments", "rates", "inertialnav_x8", "umn_thor"}, &imu_opt.format);
   imu.GetEnum("axes", {"rfu", "frd", "flu"}, &imu_opt.axes);
-  imu.Get("max_gap_s", &imu_opt.max_gap_s);
+  imu.Get("max_gap_s", &imu_opt.max_gap_s, Range::Positive(3600.0));
   std::string on_gap = "error";
   imu.GetEnum("on_gap", {"error", "split"}, &on_gap);
   imu_opt.allow_gaps = on_gap == "split";
   std::string unit_check = "error";
   imu.GetEnum("gyro_unit_check", {"error", "warn", "off"}, &unit_check);
-  if (!(imu_opt.max_gap_s > 0.0)) imu.Error("max_gap_s", "expected > 0");
   if (!top.Has("imu")) top.Error("imu", "missing required section");
   imu.CheckUnknown();
 
@@ -73,13 +77,10 @@ Flight LoadFlight(const std::string& yaml_path) {
   GnssReadOptions gnss_opt;
   gnss.Require("file", &gnss_file);
   gnss.GetEnum("format", {"canonical", "inertialnav_x8", "umn_thor"}, &gnss_opt.format);
-  gnss.Get("latency_s", &gnss_opt.latency_s);
-  gnss.Get("sigma_v_mps", &gnss_opt.sigma_v_mps);
-  gnss.Get("sigma_pos_m", &gnss_opt.sigma_pos_m);
+  gnss.Get("latency_s", &gnss_opt.latency_s, Range::Symmetric(10.0));
+  gnss.Get("sigma_v_mps", &gnss_opt.sigma_v_mps, Range::Positive(kMaxSigmaVMps));
+  gnss.Get("sigma_pos_m", &gnss_opt.sigma_pos_m, Range::Positive(kMaxSigmaPosM));
   if (!top.Has("gnss")) top.Error("gnss", "missing required section");
-  if (std::abs(gnss_opt.latency_s) > 10.0) gnss.Error("latency_s", "expected |latency_s| <= 10 s");
-  if (!(gnss_opt.sigma_v_mps > 0.0)) gnss.Error("sigma_v_mps", "expected > 0");
-  if (!(gnss_opt.sigma_pos_m > 0.0)) gnss.Error("sigma_pos_m", "expected > 0");
   gnss.CheckUnknown();
 
   // --- truth (optional) ---
@@ -88,7 +89,7 @@ Flight LoadFlight(const std::string& yaml_path) {
     YamlMap truth = top.Child("truth");
     truth.Get("file", &truth_file);
     Vec3 drift_deg_per_h;
-    if (truth.Get("drift_deg_per_h", &drift_deg_per_h))
+    if (truth.Get("drift_deg_per_h", &drift_deg_per_h, Range::Symmetric(units::kMaxDriftDegPerH)))
       f.truth_drift_b = drift_deg_per_h * units::kDegPerHourToRadPerSec;
     truth.CheckUnknown();
   } else {
@@ -108,29 +109,29 @@ Flight LoadFlight(const std::string& yaml_path) {
   YamlMap init = top.Child("initial");
   double t0_s = 0.0, lat_deg = 0.0, lon_deg = 0.0, h_m = 0.0;
   Vec3 v_enu = Vec3::Zero();
-  EulerAngles att_deg;
-  init.Require("t_s", &t0_s);
-  init.Require("lat_deg", &lat_deg);
-  init.Require("lon_deg", &lon_deg);
-  init.Require("h_m", &h_m);
-  init.Require("v_enu_mps", &v_enu);
-  init.Require("roll_deg", &att_deg.roll_rad);
-  init.Require("pitch_deg", &att_deg.pitch_rad);
-  init.Require("heading_deg", &att_deg.heading_rad);
+  double att_deg_roll = 0.0, att_deg_pitch = 0.0, att_deg_heading = 0.0;
+  // Ranges (issue 11): the Earth model and the mechanization hold within them; polar flights
+  // (|lat| > 89 deg) are not supported by the ENU error model.
+  init.Require("t_s", &t0_s, Range::Symmetric(CsvReader::kMaxAbsTimeS));
+  init.Require("lat_deg", &lat_deg, Range::Symmetric(89.0));
+  init.Require("lon_deg", &lon_deg, Range::Symmetric(360.0));
+  init.Require("h_m", &h_m, Range::Closed(-1000.0, 1.0e5));
+  init.Require("v_enu_mps", &v_enu, Range::Symmetric(2000.0));
+  init.Require("roll_deg", &att_deg_roll, Range::Symmetric(180.0));
+  init.Require("pitch_deg", &att_deg_pitch, Range{-90.0, 90.0, true, true});
+  init.Require("heading_deg", &att_deg_heading, Range::Symmetric(360.0));
   if (!top.Has("initial")) top.Error("initial", "missing required section");
-  if (std::abs(lat_deg) > 89.0) init.Error("lat_deg", "expected |lat_deg| <= 89");
-  if (std::abs(att_deg.pitch_rad) >= 90.0) init.Error("pitch_deg", "expected |pitch_deg| < 90");
   init.CheckUnknown();
   double end_t_s = std::numeric_limits<double>::infinity();
-  top.Get("end_t_s", &end_t_s);
+  top.Get("end_t_s", &end_t_s, Range::Symmetric(CsvReader::kMaxAbsTimeS));
 
   // --- ins ---
   YamlMap ins = top.Child("ins");
   std::string vertical = "damped";
   ins.GetEnum("vertical", {"damped", "free"}, &vertical);
   f.ins.vertical = vertical == "free" ? VerticalMode::kFree : VerticalMode::kDamped;
-  ins.Get("vertical_time_constant_s", &f.ins.vertical_time_constant_s);
-  ins.Get("nav_rate_hz", &f.ins.nav_rate_hz);
+  ins.Get("vertical_time_constant_s", &f.ins.vertical_time_constant_s, Range::Positive(1.0e5));
+  ins.Get("nav_rate_hz", &f.ins.nav_rate_hz, Range::Closed(1.0e-3, 1000.0));
   ins.CheckUnknown();
   std::string why;
   if (!f.ins.Validate(&why)) ins.Error("", why);
@@ -156,8 +157,13 @@ Flight LoadFlight(const std::string& yaml_path) {
           c.Error("methods",
                   "unknown method '" + m + "' (expected kalman|kalman_rts|compensation|smoother)");
       if (f.compare.methods.empty()) c.Error("methods", "expected at least one method");
+      for (size_t i = 0; i < f.compare.methods.size(); ++i)
+        for (size_t k = 0; k < i; ++k)
+          if (f.compare.methods[i] == f.compare.methods[k])
+            c.Error("methods", "method '" + f.compare.methods[i] + "' is named twice");
     }
-    c.Get("transient_band_deg_per_h", &f.compare.transient_band_deg_per_h);
+    c.Get("transient_band_deg_per_h", &f.compare.transient_band_deg_per_h,
+          Range::Positive(units::kMaxDriftDegPerH));
     if (!(f.compare.transient_band_deg_per_h > 0.0))
       c.Error("transient_band_deg_per_h", "expected > 0");
     c.CheckUnknown();
@@ -175,12 +181,11 @@ Flight LoadFlight(const std::string& yaml_path) {
   }
   if (!truth_file.empty()) {
     truth_file = Resolve(yaml_path, truth_file);
-    if (!fs::exists(truth_file)) top.Error("truth", "file '" + truth_file + "' does not exist");
+    CheckFile(top, "truth", truth_file);
   }
   if (!onboard_file.empty()) {
     onboard_file = Resolve(yaml_path, onboard_file);
-    if (!fs::exists(onboard_file))
-      top.Error("onboard_gyro_bias", "file '" + onboard_file + "' does not exist");
+    CheckFile(top, "onboard_gyro_bias", onboard_file);
   }
   errors->ThrowIfAny();
   for (const std::string* p : std::initializer_list<const std::string*>{
@@ -261,9 +266,9 @@ Flight LoadFlight(const std::string& yaml_path) {
   }
 
   EulerAngles att;
-  att.roll_rad = units::DegToRad(att_deg.roll_rad);
-  att.pitch_rad = units::DegToRad(att_deg.pitch_rad);
-  att.heading_rad = units::DegToRad(att_deg.heading_rad);
+  att.roll_rad = units::DegToRad(att_deg_roll);
+  att.pitch_rad = units::DegToRad(att_deg_pitch);
+  att.heading_rad = units::DegToRad(att_deg_heading);
   f.initial = MakeNavState(t0, units::DegToRad(lat_deg), units::DegToRad(lon_deg), h_m, v_enu, att);
   return f;
 }

@@ -47,7 +47,7 @@ std::vector<GnssSample> ReadGnss(const std::string& path, const GnssReadOptions&
   while (r.Next()) {
     if (sats >= 0 && r.Number(sats) < 4) continue;  // no fix
     GnssSample g;
-    const double ts = r.Number(t);
+    const double ts = r.Time(t);
     if (!out.empty() && ts == t_prev)
       r.Fail("duplicate timestamp t=" + Fmt(ts) + " s (expected strictly increasing time)");
     if (!out.empty() && ts < t_prev)
@@ -70,10 +70,14 @@ std::vector<GnssSample> ReadGnss(const std::string& path, const GnssReadOptions&
     if (g.v_n.norm() > kMaxSpeedMps)
       r.Fail("speed " + Fmt(g.v_n.norm()) + " m/s is implausible (limit " + Fmt(kMaxSpeedMps) +
              " m/s): wrong unit or column?");
+    // A sigma column may be empty (the YAML default applies); a given one must be in range:
+    // a finite but absurd sigma (1e155) would overflow the filter's innovation covariance.
     g.sigma_v_mps = r.NumberOr(sv, o.sigma_v_mps);
     g.sigma_pos_m = r.NumberOr(sp, o.sigma_pos_m);
-    if (!(g.sigma_v_mps > 0.0)) r.Fail("sigma_v_mps must be > 0");
-    if (!(g.sigma_pos_m > 0.0)) r.Fail("sigma_pos_m must be > 0");
+    if (!(g.sigma_v_mps > 0.0 && g.sigma_v_mps <= kMaxSigmaVMps))
+      r.Fail("sigma_v_mps " + Fmt(g.sigma_v_mps) + " outside (0, " + Fmt(kMaxSigmaVMps) + "] m/s");
+    if (!(g.sigma_pos_m > 0.0 && g.sigma_pos_m <= kMaxSigmaPosM))
+      r.Fail("sigma_pos_m " + Fmt(g.sigma_pos_m) + " outside (0, " + Fmt(kMaxSigmaPosM) + "] m");
     out.push_back(g);
   }
   if (r.rows_read() == 0) throw InputError(path, "header only: expected GNSS data rows");

@@ -117,7 +117,7 @@ ImuLog ReadImu(const std::string& path, const ImuReadOptions& o) {
   Vec3 w_prev = Vec3::Zero(), f_prev = Vec3::Zero();
   while (r.Next()) {
     if (c.status >= 0 && r.Number(c.status) == 0.0) continue;
-    const double t = r.Number(c.t);
+    const double t = r.Time(c.t);
     const Vec3 a(r.Number(c.x), r.Number(c.y), r.Number(c.z));
     const Vec3 b(r.Number(c.fx), r.Number(c.fy), r.Number(c.fz));
     if (have_prev) {
@@ -126,6 +126,10 @@ ImuLog ReadImu(const std::string& path, const ImuReadOptions& o) {
       if (t < t_prev)
         r.Fail("time goes backwards: t=" + Fmt(t) + " s after " + Fmt(t_prev) +
                " s (expected strictly increasing time)");
+      if (SecondsToNs(t) == SecondsToNs(t_prev))
+        r.Fail("t=" + Fmt(t) +
+               " s is less than 1 ns after the previous row (expected strictly "
+               "increasing time at nanosecond resolution)");
       if (t - t_prev > o.max_gap_s && o.allow_gaps) {
         log.gaps.push_back({SecondsToNs(t_prev), SecondsToNs(t), r.line()});
       } else if (t - t_prev > o.max_gap_s)

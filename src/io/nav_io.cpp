@@ -1,6 +1,8 @@
 #include "driftlab/io/nav_io.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "driftlab/core/units.h"
 #include "driftlab/io/csv_reader.h"
@@ -15,21 +17,27 @@ std::vector<NavState> ReadNav(const std::string& path) {
   const int h = r.Require("h_m"), ve = r.Require("v_e_mps"), vn = r.Require("v_n_mps");
   const int vu = r.Require("v_u_mps"), roll = r.Require("roll_deg");
   const int pitch = r.Require("pitch_deg"), hdg = r.Require("heading_deg");
+  constexpr double kMaxNavSpeedMps = 2000.0;
   std::vector<NavState> out;
   while (r.Next()) {
-    const TimeNs t_ns = SecondsToNs(r.Number(t));
+    const TimeNs t_ns = SecondsToNs(r.Time(t));
     if (!out.empty() && t_ns <= out.back().t_ns)
       r.Fail(t_ns == out.back().t_ns ? "duplicate timestamp (expected strictly increasing time)"
                                      : "time goes backwards (expected strictly increasing time)");
     const double lat_deg = r.Number(lat);
     if (std::abs(lat_deg) > 90.0) r.Fail("lat_deg outside [-90, 90]");
     EulerAngles e;
-    e.roll_rad = units::DegToRad(r.Number(roll));
+    e.roll_rad = units::DegToRad(r.NumberIn(roll, -360.0, 360.0, "deg"));
     e.pitch_rad = units::DegToRad(r.Number(pitch));
-    e.heading_rad = units::DegToRad(r.Number(hdg));
+    e.heading_rad = units::DegToRad(r.NumberIn(hdg, -720.0, 720.0, "deg"));
     if (std::abs(e.pitch_rad) > units::kPi / 2 + 1e-9) r.Fail("pitch_deg outside [-90, 90]");
-    out.push_back(MakeNavState(t_ns, units::DegToRad(lat_deg), units::DegToRad(r.Number(lon)),
-                               r.Number(h), Vec3(r.Number(ve), r.Number(vn), r.Number(vu)), e));
+    const double lon_deg = r.NumberIn(lon, -360.0, 360.0, "deg");
+    const double h_m = r.NumberIn(h, -1000.0, 1.0e5, "m");
+    const Vec3 v_n(r.NumberIn(ve, -kMaxNavSpeedMps, kMaxNavSpeedMps, "m/s"),
+                   r.NumberIn(vn, -kMaxNavSpeedMps, kMaxNavSpeedMps, "m/s"),
+                   r.NumberIn(vu, -kMaxNavSpeedMps, kMaxNavSpeedMps, "m/s"));
+    out.push_back(
+        MakeNavState(t_ns, units::DegToRad(lat_deg), units::DegToRad(lon_deg), h_m, v_n, e));
   }
   if (out.empty()) throw InputError(path, "header only: expected data rows");
   return out;
@@ -39,6 +47,11 @@ void WriteNav(const std::string& path, const std::vector<NavState>& nav) {
   TextWriter w(path);
   w.Line(kNavHeader);
   for (const NavState& s : nav) {
+    if (!(std::isfinite(s.lat_rad) && std::isfinite(s.lon_rad) && std::isfinite(s.h_m) &&
+          s.v_n.allFinite() && s.q_n_b.coeffs().allFinite()))
+      throw std::runtime_error(path + ": the navigation solution is not finite at t = " +
+                               std::to_string(NsToSeconds(s.t_ns)) +
+                               " s (the run diverged); nothing was written");
     const EulerAngles e = s.euler();
     w.Printf("%.6f,%.11f,%.11f,%.4f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f", NsToSeconds(s.t_ns),
              units::RadToDeg(s.lat_rad), units::RadToDeg(s.lon_rad), s.h_m, s.v_n.x(), s.v_n.y(),

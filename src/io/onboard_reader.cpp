@@ -18,7 +18,7 @@ OnboardGyroBias ReadOnboardGyroBias(const std::string& path, const std::string& 
   out.label = "onboard 15-state EKF (nav.csv)";
   while (r.Next()) {
     if (r.Number(lat) == 0.0) continue;  // EKF not started
-    const TimeNs t_ns = SecondsToNs(r.Number(t));
+    const TimeNs t_ns = SecondsToNs(r.Time(t));
     if (!out.t_ns.empty() && t_ns <= out.t_ns.back())
       r.Fail("time not strictly increasing (expected strictly increasing time)");
     out.t_ns.push_back(t_ns);

@@ -166,6 +166,9 @@ void CheckOutputTarget(const std::string& final_path_in, const std::string& kind
   const std::string final_path = StripTrailingSlashes(final_path_in);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(final_path, ec);
+  if (ec == std::errc::not_a_directory)
+    throw InputError(what, "'" + final_path +
+                               "': a part of this path is a file: cannot create a folder below it");
   if (ec && ec != std::errc::no_such_file_or_directory)
     throw InputError(what, "cannot inspect '" + final_path + "': " + ec.message());
   if (fs::exists(st)) {

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "driftlab/io/input_error.h"
+#include "driftlab/io/input_file.h"
 
 namespace driftlab::io {
 
@@ -66,12 +68,67 @@ bool ParseDouble(const YAML::Node& n, double* out) {
   }
 }
 std::string Describe(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) return driftlab::QuoteForMessage(n.Scalar());
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";
   return "nothing";
 }
+std::string FormatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 }  // namespace
+
+std::string Range::Str() const {
+  return std::string(lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) +
+         (hi_open ? ")" : "]");
+}
+
+bool YamlMap::Get(const std::string& key, double* out, const Range& r) {
+  double v = 0.0;
+  if (!Get(key, &v)) return false;
+  if (!r.Contains(v)) {
+    errors_->Add(node_[key], KeyPath(key),
+                 "expected a number in " + r.Str() + ", got " + FormatNumber(v));
+    return false;
+  }
+  *out = v;
+  return true;
+}
+
+bool YamlMap::Get(const std::string& key, long* out, const Range& r) {
+  long v = 0;
+  if (!Get(key, &v)) return false;
+  if (!r.Contains(static_cast<double>(v))) {
+    errors_->Add(node_[key], KeyPath(key),
+                 "expected an integer in " + r.Str() + ", got " + std::to_string(v));
+    return false;
+  }
+  *out = v;
+  return true;
+}
+
+bool YamlMap::Get(const std::string& key, int* out, const Range& r) {
+  long v = *out;
+  if (!Get(key, &v, r)) return false;
+  *out = static_cast<int>(v);
+  return true;
+}
+
+bool YamlMap::Get(const std::string& key, Vec3* out, const Range& r) {
+  Vec3 v;
+  if (!Get(key, &v)) return false;
+  for (int i = 0; i < 3; ++i) {
+    if (!r.Contains(v[i])) {
+      errors_->Add(node_[key], KeyPath(key),
+                   "expected each of the 3 numbers in " + r.Str() + ", got " + FormatNumber(v[i]));
+      return false;
+    }
+  }
+  *out = v;
+  return true;
+}
 
 bool YamlMap::Get(const std::string& key, double* out) {
   YAML::Node n = Lookup(key);
@@ -235,17 +292,51 @@ void YamlMap::CheckUnknown() {
         if (known.find(" " + u + ",") == std::string::npos) known += " " + u + ",";
       }
       if (!known.empty()) known.pop_back();
-      errors_->Add(kv.first, KeyPath(k), "unknown key (known here:" + known + ")");
+      errors_->Add(kv.first, KeyPath(k.size() > 60 ? k.substr(0, 60) + "..." : k),
+                   "unknown key (known here:" + known + ")");
     }
   }
 }
 
+namespace {
+
+/// yaml-cpp keeps every pair of a mapping but looks up the first: a key given twice would be
+/// silently ignored the second time (an appended override). Refuse it, naming both lines.
+void CheckDuplicateKeys(const YAML::Node& n, const std::string& path, const std::string& where,
+                        int depth) {
+  if (depth > 64) return;  // deeper than any driftlab file; the YAML parser bounds it anyway
+  if (n.IsMap()) {
+    std::vector<std::pair<std::string, int>> seen;
+    for (const auto& kv : n) {
+      const std::string key_path =
+          kv.first.IsScalar() ? (where.empty() ? "" : where + ".") + kv.first.Scalar() : where;
+      if (kv.first.IsScalar()) {
+        const int line = kv.first.Mark().line + 1;
+        for (const auto& s : seen)
+          if (s.first == kv.first.Scalar())
+            throw InputError(path + ":" + std::to_string(line),
+                             key_path + ": key given twice (first on line " +
+                                 std::to_string(s.second) + "); remove one of them");
+        seen.emplace_back(kv.first.Scalar(), line);
+      }
+      CheckDuplicateKeys(kv.second, path, key_path, depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i)
+      CheckDuplicateKeys(n[i], path, where + "[" + std::to_string(i) + "]", depth + 1);
+  }
+}
+
+}  // namespace
+
 YAML::Node LoadYamlFile(const std::string& path) {
+  RequireRegularFile(path);
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open file (does it exist?)");
   try {
     YAML::Node n = YAML::Load(in);
     if (!n.IsMap()) throw InputError(path, "expected a YAML mapping at the top level");
+    CheckDuplicateKeys(n, path, "", 0);
     return n;
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);

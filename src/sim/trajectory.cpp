@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "driftlab/core/earth.h"
 #include "driftlab/core/units.h"
@@ -139,31 +140,34 @@ std::vector<SegmentSpan> SegmentSpans(const MotionProfile& p) {
   double t = 0.0;
   double speed = p.speed_mps;
   bool climbs = false;
-  for (const Segment& s : p.segments) {
-    if (s.ramp_s <= 0.0) throw std::invalid_argument("segment ramp_s must be > 0");
+  for (size_t i = 0; i < p.segments.size(); ++i) {
+    const Segment& s = p.segments[i];
+    const std::string at = "segments[" + std::to_string(i) + "]: ";
+    if (s.ramp_s <= 0.0) throw std::invalid_argument(at + "segment ramp_s must be > 0");
     double duration = 0.0;
     switch (s.type) {
       case Segment::Type::kStraight:
         duration = s.duration_s;
         break;
       case Segment::Type::kTurn:
-        if (s.rate_deg_s <= 0.0) throw std::invalid_argument("turn rate_deg_s must be > 0");
+        if (s.rate_deg_s <= 0.0) throw std::invalid_argument(at + "turn rate_deg_s must be > 0");
         duration = std::abs(s.angle_deg) / s.rate_deg_s + s.ramp_s;
         break;
       case Segment::Type::kClimb:
-        if (s.rate_mps <= 0.0) throw std::invalid_argument("climb rate_mps must be > 0");
+        if (s.rate_mps <= 0.0) throw std::invalid_argument(at + "climb rate_mps must be > 0");
         duration = std::abs(s.height_m) / s.rate_mps + s.ramp_s;
         climbs = true;
         break;
       case Segment::Type::kSpeed:
-        if (s.accel_mps2 <= 0.0) throw std::invalid_argument("speed accel_mps2 must be > 0");
+        if (s.accel_mps2 <= 0.0) throw std::invalid_argument(at + "speed accel_mps2 must be > 0");
         duration = std::abs(s.to_mps - speed) / s.accel_mps2 + s.ramp_s;
         speed = s.to_mps;
         break;
     }
-    if (!(duration > 0.0)) throw std::invalid_argument("segment duration must be > 0");
+    if (!(duration > 0.0)) throw std::invalid_argument(at + "segment duration must be > 0");
     if (s.type != Segment::Type::kStraight && duration < 2.0 * s.ramp_s)
-      throw std::invalid_argument("segment too short for its ramps (angle/height/speed change)");
+      throw std::invalid_argument(at +
+                                  "segment too short for its ramps (angle/height/speed change)");
     spans.push_back({t, t + duration});
     t += duration;
   }

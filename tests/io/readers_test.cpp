@@ -133,7 +133,11 @@ TEST_F(ReaderTest, GnssBadRows) {
       {h + ok + "0.5,55.75,37.62,600,1,50,0,0.05,1.5\n", ":3: time goes backwards"},
       {h + ok + "1.1,95,37.62,600,1,50,0,0.05,1.5\n", ":3: lat_deg 95 outside [-90, 90]"},
       {h + ok + "1.1,55.75,37.62,600,1,5000,0,0.05,1.5\n", ":3: speed 5000 m/s is implausible"},
-      {h + ok + "1.1,55.75,37.62,600,1,50,0,-1,1.5\n", ":3: sigma_v_mps must be > 0"},
+      {h + ok + "1.1,55.75,37.62,600,1,50,0,-1,1.5\n", ":3: sigma_v_mps -1 outside (0, 100] m/s"},
+      // Finite but absurd: it used to overflow the filter into a NaN estimate (issue 11).
+      {h + ok + "1.1,55.75,37.62,600,1,50,0,1e155,1.5\n", ":3: sigma_v_mps 1e+155 outside"},
+      {h + ok + "1.1,55.75,37.62,600,1,50,0,0.05,1e300\n", ":3: sigma_pos_m 1e+300 outside"},
+      {h + ok + "1e300,55.75,37.62,600,1,50,0,0.05,1.5\n", ":3: column 't_s': 1e+300 s is outside"},
       {"t_s,lat_deg\n1,2\n", ":1: missing column 'lon_deg'"},
       {h, "header only"},
   };

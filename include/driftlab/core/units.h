@@ -19,6 +19,10 @@ inline constexpr double kDegPerSqrtHourToRadPerSqrtSec = kDegToRad / 60.0;
 /// (m/s)/sqrt(h) -> (m/s)/sqrt(s) (velocity random walk).
 inline constexpr double kMpsPerSqrtHourToMpsPerSqrtSec = 1.0 / 60.0;
 
+/// The largest gyro drift (and drift sigma) any input may state: 1e5 deg/h = 28 deg/s, far beyond
+/// the worst MEMS turn-on bias; a larger value is a unit or column mistake.
+inline constexpr double kMaxDriftDegPerH = 1.0e5;
+
 inline constexpr double DegToRad(double deg) { return deg * kDegToRad; }
 inline constexpr double RadToDeg(double rad) { return rad * kRadToDeg; }
 inline constexpr double DegPerHourToRadPerSec(double x) { return x * kDegPerHourToRadPerSec; }

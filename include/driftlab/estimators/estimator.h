@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <utility>
@@ -55,6 +56,27 @@ struct DriftEstimate {
   double wall_s = 0.0;
   std::string summary;  ///< a few lines a person can read
 };
+
+/// Why a final estimate is not a number that may be reported, or "" when it is one: on each
+/// axis the drift and its sigma are both finite (sigma >= 0) or both NaN (the axis is not
+/// estimated). A method that estimates every axis (the Kalman filter) also checks that it did:
+/// a NaN from an overflow must never reach summary.json as a `null` that reads like "not
+/// estimated".
+inline std::string NumericalFailure(const DriftEstimate& e, bool every_axis = false) {
+  int estimated = 0;
+  for (int i = 0; i < 3; ++i) {
+    const bool d = std::isfinite(e.drift_b(i)), s = std::isfinite(e.sigma_b(i));
+    if (d && s && e.sigma_b(i) >= 0.0) {
+      ++estimated;
+    } else if (!(std::isnan(e.drift_b(i)) && std::isnan(e.sigma_b(i)))) {
+      return "axis " + std::string(1, "xyz"[i]) + " has a drift of " +
+             std::to_string(e.drift_b(i)) + " rad/s with a sigma of " +
+             std::to_string(e.sigma_b(i)) + " (a numerical failure)";
+    }
+  }
+  if (every_axis && estimated < 3) return "an axis has no finite estimate (a numerical failure)";
+  return "";
+}
 
 class DriftEstimator {
  public:

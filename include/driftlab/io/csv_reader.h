@@ -27,6 +27,12 @@ class CsvReader {
   long line() const { return line_; }
   /// Field `col` of the current row as a finite number; throws InputError otherwise.
   double Number(int col) const;
+  /// Number in [lo, hi] (unit for the message); throws InputError otherwise.
+  double NumberIn(int col, double lo, double hi, const char* unit) const;
+  /// A time stamp in seconds: |t| <= kMaxAbsTimeS, so that it fits int64 nanoseconds
+  /// (Unix times of this century included).
+  double Time(int col) const;
+  static constexpr double kMaxAbsTimeS = 4e9;
   /// Like Number, but an empty field gives `fallback`.
   double NumberOr(int col, double fallback) const;
   /// "file:line" of the current row.

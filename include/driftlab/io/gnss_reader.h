@@ -8,6 +8,10 @@
 
 namespace driftlab::io {
 
+/// Accepted ranges of the per-row sigma columns (and of gnss.sigma_v_mps / sigma_pos_m).
+inline constexpr double kMaxSigmaVMps = 100.0;
+inline constexpr double kMaxSigmaPosM = 1.0e5;
+
 struct GnssReadOptions {
   std::string format = "canonical";  ///< canonical | inertialnav_x8 | umn_thor
   double latency_s = 0.0;            ///< time of validity = t_s - latency_s

@@ -12,6 +12,24 @@
 
 namespace driftlab::io {
 
+/// A closed or half-open interval of accepted values, as printed in messages: "[0, 10]",
+/// "(0, 1000]". Every numeric key has one (issue 11: no finite-but-absurd value reaches a method).
+struct Range {
+  double lo = 0.0, hi = 0.0;
+  bool lo_open = false, hi_open = false;
+  bool Contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string Str() const;
+  /// (0, hi]
+  static Range Positive(double hi) { return {0.0, hi, true, false}; }
+  /// [0, hi]
+  static Range NonNegative(double hi) { return {0.0, hi, false, false}; }
+  /// [-m, m]
+  static Range Symmetric(double m) { return {-m, m, false, false}; }
+  static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
+};
+
 class YamlErrors {
  public:
   explicit YamlErrors(std::string file) : file_(std::move(file)) {}
@@ -41,6 +59,12 @@ class YamlMap {
   bool Get(const std::string& key, Vec3* out);
   bool Get(const std::string& key, std::vector<double>* out);
   bool Get(const std::string& key, std::vector<std::string>* out);
+  /// Range-checked numbers (a Vec3 or list: each element): an error names the key, the line,
+  /// the interval and the value.
+  bool Get(const std::string& key, double* out, const Range& r);
+  bool Get(const std::string& key, int* out, const Range& r);
+  bool Get(const std::string& key, long* out, const Range& r);
+  bool Get(const std::string& key, Vec3* out, const Range& r);
   /// One of `allowed`.
   bool GetEnum(const std::string& key, const std::vector<std::string>& allowed, std::string* out);
   /// Required versions record "missing required key" when absent.
@@ -51,6 +75,14 @@ class YamlMap {
       return;
     }
     Get(key, out);
+  }
+  template <typename T>
+  void Require(const std::string& key, T* out, const Range& r) {
+    if (!Has(key)) {
+      Missing(key);
+      return;
+    }
+    Get(key, out, r);
   }
   /// A child mapping (empty map when absent); records an error if present but not a map.
   YamlMap Child(const std::string& key);
@@ -76,7 +108,8 @@ class YamlMap {
   std::vector<std::string> used_;
 };
 
-/// Load a YAML file; parse errors become InputError with file:line.
+/// Load a YAML file; parse errors become InputError with file:line. The file must be a regular
+/// file; a key given twice in one mapping is an error naming both lines.
 YAML::Node LoadYamlFile(const std::string& path);
 
 }  // namespace driftlab::io
