@@ -43,7 +43,8 @@ fuzz:
 	@tools/install_deps.sh --with-fuzz
 	@cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	  -DDRIFTLAB_FUZZ=ON >/dev/null
-	@cmake --build build-fuzz -j$(JOBS) --target csv_fuzzer flight_yaml_fuzzer
+	@cmake --build build-fuzz -j$(JOBS) --target csv_fuzzer flight_yaml_fuzzer \
+	  simulate_fuzzer output_dir_fuzzer
 	@tools/run_fuzzers.sh build-fuzz $(FUZZ_SECONDS)
 
 demo: build

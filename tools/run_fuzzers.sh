@@ -7,7 +7,7 @@ seconds="${2:-60}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-for pair in csv_fuzzer:csv flight_yaml_fuzzer:yaml; do
+for pair in csv_fuzzer:csv flight_yaml_fuzzer:yaml simulate_fuzzer:scenario output_dir_fuzzer:output_dir; do
   target="${pair%%:*}"
   corpus="${pair##*:}"
   mkdir -p "$work/$corpus"

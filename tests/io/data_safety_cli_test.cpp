@@ -183,7 +183,8 @@ struct Hostile {
 
 TEST(DataSafetyCli, HostileNumbersStopWithTheKeyAndNoOutput) {
   const std::vector<Hostile> cases = {
-      {"nav_rate_huge", "ins: {nav_rate_hz: 1e300}\n", "ins", "flight.yaml:9: ins.nav_rate_hz: expected a number in [0.001, 1000], got 1e+300"},
+      {"nav_rate_huge", "ins: {nav_rate_hz: 1e300}\n", "ins",
+       "flight.yaml:9: ins.nav_rate_hz: expected a number in [0.001, 1000], got 1e+300"},
       {"nav_rate_tiny", "ins: {nav_rate_hz: 1e-300}\n", "ins", "ins.nav_rate_hz: expected a"},
       {"history_rate", "compensation: {history_rate_hz: 1e12}\n", "compare",
        "compensation.history_rate_hz: expected a number in [0.001, 1000]"},
@@ -354,8 +355,11 @@ TEST(DataSafetyCli, HostileScenariosStopWithTheKey) {
 
 // --- SIGINT / SIGTERM leave no temporary folder ---------------------------------------------
 
-/// Start `driftlab args...`, send `sig` after `delay_s`, return the exit status (or -1).
-int RunAndSignal(const std::vector<std::string>& args, int sig, double delay_s) {
+/// Start `driftlab args...`; once a temporary folder has appeared in `watch` (or at once when
+/// `watch` is empty), wait `delay_s` more and send `sig`. Returns the exit code, 1000 + the signal
+/// when it killed the process, or -1.
+int RunAndSignal(const std::vector<std::string>& args, int sig, double delay_s,
+                 const fs::path& watch = {}) {
   const pid_t pid = fork();
   if (pid == 0) {
     std::vector<char*> argv;
@@ -370,9 +374,18 @@ int RunAndSignal(const std::vector<std::string>& args, int sig, double delay_s) 
     execv(argv[0], argv.data());
     _exit(127);
   }
+  int status = 0;
+  if (!watch.empty()) {
+    // Poll for the temporary folder (the run has got past loading), or the end of the run.
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!HasTempFolder(watch) && std::chrono::steady_clock::now() < give_up) {
+      if (waitpid(pid, &status, WNOHANG) == pid)
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
   std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
   kill(pid, sig);
-  int status = 0;
   waitpid(pid, &status, 0);
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 1000 + WTERMSIG(status);
@@ -382,32 +395,40 @@ int RunAndSignal(const std::vector<std::string>& args, int sig, double delay_s) 
 TEST(DataSafetyCli, SignalsRemoveTheTemporaryFolder) {
   const std::string demo = test::SourcePath("configs/heli_demo_30min.yaml");
   test::TempDir tmp("safety_signals");
-  // A manifest of two copies of the corpus flight, for batch.
   FlightCopy f("signals_flight");
   std::ofstream(tmp / "manifest.yaml") << "flights: [" << f.yaml << "]\n";
-  int interrupted = 0;
+  int interrupted_mid_run = 0, runs_mid_run = 0;
   for (int sig : {SIGTERM, SIGINT}) {
-    for (double delay : {0.05, 0.4, 1.5, 3.0}) {
-      SCOPED_TRACE("signal " + std::to_string(sig) + " after " + std::to_string(delay) + " s");
+    // -1: a fixed 50 ms after the start (early, maybe before any folder exists); else that long
+    // after the temporary folder appeared (mid-run: writing, estimating, re-running).
+    for (double delay : {-1.0, 0.0, 0.5, 1.5}) {
+      SCOPED_TRACE("signal " + std::to_string(sig) + ", delay " + std::to_string(delay) + " s");
       const std::string out = tmp / "out";
-      const int rc = RunAndSignal({"compare", demo, "--out", out, "--no-figures"}, sig, delay);
-      if (rc == 128 + sig) ++interrupted;
+      const int rc = delay < 0
+                         ? RunAndSignal({"compare", demo, "--out", out, "--no-figures"}, sig, 0.05)
+                         : RunAndSignal({"compare", demo, "--out", out, "--no-figures"}, sig, delay,
+                                        tmp.path());
+      if (delay >= 0) {
+        ++runs_mid_run;
+        if (rc == 128 + sig) ++interrupted_mid_run;
+      }
       // 1000 + sig: the signal came before main() installed its handler; nothing was written.
       EXPECT_TRUE(rc == 0 || rc == 128 + sig || rc == 1000 + sig) << "exit " << rc;
       EXPECT_FALSE(HasTempFolder(tmp.path())) << "a temporary folder survived";
       if (rc != 0) EXPECT_FALSE(fs::exists(out)) << "nothing half-written";
       fs::remove_all(out);
-      const int rb = RunAndSignal(
-          {"batch", tmp / "manifest.yaml", "--out", tmp / "batch", "--no-figures"}, sig, delay / 4);
+      const int rb =
+          RunAndSignal({"batch", tmp / "manifest.yaml", "--out", tmp / "batch", "--no-figures"},
+                       sig, delay < 0 ? 0.05 : delay / 10, delay < 0 ? fs::path() : tmp.path());
       EXPECT_TRUE(rb == 0 || rb == 128 + sig || rb == 1000 + sig) << "batch exit " << rb;
       EXPECT_FALSE(HasTempFolder(tmp.path())) << "a temporary folder of batch survived";
       fs::remove_all(tmp / "batch");
     }
   }
-  EXPECT_GE(interrupted, 4) << "most runs must have been caught mid-way";
+  EXPECT_GE(interrupted_mid_run, runs_mid_run - 2) << "the runs must have been caught mid-way";
   // SIGKILL cannot be caught: the next run removes what it left.
-  const int rk =
-      RunAndSignal({"compare", demo, "--out", tmp / "out", "--no-figures"}, SIGKILL, 2.0);
+  const int rk = RunAndSignal({"compare", demo, "--out", tmp / "out", "--no-figures"}, SIGKILL, 0.2,
+                              tmp.path());
   EXPECT_EQ(rk, 1000 + SIGKILL);
   EXPECT_TRUE(HasTempFolder(tmp.path()));
   EXPECT_EQ(test::RunCli("ins " + f.yaml + " --out " + (tmp / "out")).exit_code, 0);
