@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <string>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/ins/strapdown.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/solvers/smoother_factors.h"
 
 namespace driftlab::solvers {
@@ -406,7 +406,7 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
 }
 
 DriftEstimate SmootherEstimator::Run(const Flight& flight) {
-  return RunSmoother(flight, options_ ? *options_ : flight.smoother).estimate;
+  return RunSmoother(flight, options_).estimate;
 }
 
 }  // namespace driftlab::solvers

@@ -7,12 +7,37 @@
 #include <string>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/core/flight.h"
+#include "driftlab/core/nav_state.h"
+#include "driftlab/estimators/compensation_options.h"
+#include "driftlab/estimators/kalman_options.h"
 #include "driftlab/estimators/smoother_options.h"
-#include "driftlab/ins/nav_state.h"
+#include "driftlab/io/flight_loader.h"
+#include "driftlab/io/method_options.h"
+#include "driftlab/io/scenario_loader.h"
 #include "driftlab/io/strict_yaml.h"
 #include "driftlab/sim/scenario.h"
 
 namespace driftlab::test {
+
+/// A flight with the options a test gives each method (what the flight file's method sections
+/// would say); the options start at the structs' defaults.
+struct OptFlight : Flight {
+  OptFlight() = default;
+  OptFlight(const Flight& f) : Flight(f) {}  // NOLINT: implicit on purpose
+  KalmanOptions kalman;
+  CompensationOptions compensation;
+  SmootherOptions smoother;
+};
+
+/// A loaded flight file as an OptFlight: the flight and its sections' options.
+inline OptFlight FromSetup(const io::FlightSetup& setup) {
+  OptFlight f(setup.flight);
+  f.kalman = setup.kalman;
+  f.compensation = setup.compensation;
+  f.smoother = setup.smoother;
+  return f;
+}
 
 inline std::string SourcePath(const std::string& rel) {
   return std::string(DRIFTLAB_SOURCE_DIR) + "/" + rel;
@@ -26,7 +51,7 @@ inline std::string ReadFileText(const std::string& path) {
 }
 
 inline sim::Scenario HeliScenario() {
-  return sim::LoadScenario(SourcePath("configs/scenarios/heli_moscow_60min.yaml"));
+  return io::LoadScenario(SourcePath("configs/scenarios/heli_moscow_60min.yaml"));
 }
 
 /// Horizontal position error in metres.

@@ -11,8 +11,8 @@
 
 #include "commands.h"
 #include "compare_outputs.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/io/flight_loader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/output_dir.h"
 #include "driftlab/io/strict_yaml.h"
 #include "driftlab/io/text_writer.h"
@@ -67,49 +67,49 @@ void AddBatchCommand(CLI::App& app) {
   cmd->callback([args]() {
     const Manifest manifest = LoadManifest(args->manifest);
     // Load every flight first: bad input stops the batch before any work.
-    std::vector<Flight> flights;
+    std::vector<io::FlightSetup> setups;
     for (const std::string& f : manifest.flights) {
-      flights.push_back(io::LoadFlight(f));
-      if (!manifest.methods.empty()) flights.back().compare.methods = manifest.methods;
+      setups.push_back(io::LoadFlightSetup(f));
+      if (!manifest.methods.empty()) setups.back().compare.methods = manifest.methods;
     }
-    for (size_t i = 0; i < flights.size(); ++i)
+    for (size_t i = 0; i < setups.size(); ++i)
       for (size_t k = 0; k < i; ++k)
-        if (flights[i].name == flights[k].name)
-          throw InputError(args->manifest, "two flights are named '" + flights[i].name +
+        if (setups[i].flight.name == setups[k].flight.name)
+          throw InputError(args->manifest, "two flights are named '" + setups[i].flight.name +
                                                "': their folders would collide");
 
     std::vector<std::string> inputs = {args->manifest};
-    for (const Flight& f : flights)
-      inputs.insert(inputs.end(), f.input_files.begin(), f.input_files.end());
+    for (const io::FlightSetup& s : setups)
+      inputs.insert(inputs.end(), s.flight.input_files.begin(), s.flight.input_files.end());
     io::OutputDir dir(args->out, "batch", inputs);
-    std::vector<CompareOutputs> outputs(flights.size());
-    std::vector<std::string> failures(flights.size());
+    std::vector<CompareOutputs> outputs(setups.size());
+    std::vector<std::string> failures(setups.size());
     std::atomic<size_t> next{0};
     std::atomic<int> done{0};
     std::mutex log_mutex;
     auto worker = [&]() {
-      for (size_t i = next++; i < flights.size(); i = next++) {
-        const Flight& f = flights[i];
+      for (size_t i = next++; i < setups.size(); i = next++) {
+        const Flight& f = setups[i].flight;
         try {
           const std::string sub = dir.File(f.name);
           std::filesystem::create_directory(sub);
-          outputs[i] = RunAndWriteComparison(f, sub, !args->no_figures, /*progress=*/false);
+          outputs[i] = RunAndWriteComparison(setups[i], sub, !args->no_figures, /*progress=*/false);
         } catch (const std::exception& e) {
           failures[i] = e.what();
         }
         std::lock_guard<std::mutex> lock(log_mutex);
-        std::fprintf(stderr, "batch: [%d/%zu] %s %s\n", ++done, flights.size(), f.name.c_str(),
+        std::fprintf(stderr, "batch: [%d/%zu] %s %s\n", ++done, setups.size(), f.name.c_str(),
                      failures[i].empty() ? "done" : ("FAILED: " + failures[i]).c_str());
       }
     };
     std::vector<std::thread> pool;
-    const int n = std::min<int>(args->jobs, static_cast<int>(flights.size()));
+    const int n = std::min<int>(args->jobs, static_cast<int>(setups.size()));
     for (int t = 0; t < n; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
 
     std::string failed;
-    for (size_t i = 0; i < flights.size(); ++i)
-      if (!failures[i].empty()) failed += "\n  " + flights[i].name + ": " + failures[i];
+    for (size_t i = 0; i < setups.size(); ++i)
+      if (!failures[i].empty()) failed += "\n  " + setups[i].flight.name + ": " + failures[i];
     if (!failed.empty())
       throw std::runtime_error("batch: flights failed, nothing written:" + failed);
 
@@ -120,7 +120,7 @@ void AddBatchCommand(CLI::App& app) {
     w.Close();
     dir.Commit();
     std::printf("batch: %zu flights, results in %s/results.csv (one folder per flight)\n",
-                flights.size(), args->out.c_str());
+                setups.size(), args->out.c_str());
   });
 }
 

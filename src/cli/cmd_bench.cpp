@@ -7,9 +7,11 @@
 #include <string>
 
 #include "commands.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/harness/compare.h"
 #include "driftlab/ins/free_inertial.h"
-#include "driftlab/io/input_error.h"
+#include "driftlab/io/method_options.h"
+#include "driftlab/io/scenario_loader.h"
 #include "driftlab/sim/simulator.h"
 #include "estimator_factory.h"
 
@@ -46,7 +48,7 @@ void AddBenchCommand(CLI::App& app) {
       ->check(CLI::Range(0.05, 24.0));
   cmd->add_option("--methods", args->methods, "methods to time")->delimiter(',');
   cmd->callback([args]() {
-    sim::Scenario sc = sim::LoadScenario(args->scenario);
+    sim::Scenario sc = io::LoadScenario(args->scenario);
     // Repeat the profile's segments until the flight is long enough, then cut the last leg.
     const auto segments = sc.profile.segments;
     while (sc.profile.DurationS() < args->hours * 3600.0 - 1e-6)
@@ -65,7 +67,11 @@ void AddBenchCommand(CLI::App& app) {
     auto t = std::chrono::steady_clock::now();
     const sim::SimOutput sim = sim::Simulate(sc, {});
     const double t_sim = Seconds(t);
-    Flight flight = sim::ToFlight(sim);
+    io::FlightSetup setup;
+    setup.flight = sim::ToFlight(sim);
+    setup.kalman = io::KalmanOptionsFor(setup.flight.model);
+    setup.smoother = io::SmootherOptionsFor(setup.flight.model);
+    Flight& flight = setup.flight;
     const double hours = flight.DurationS() / 3600.0;
 
     std::printf(
@@ -88,7 +94,7 @@ void AddBenchCommand(CLI::App& app) {
     for (const std::string& m : args->methods) {
       std::unique_ptr<DriftEstimator> e;
       try {
-        e = MakeEstimator(m);
+        e = MakeEstimator(m, setup);
       } catch (const InputError&) {
         std::printf("  %-36s %10s\n", m.c_str(), "not built");
         continue;
@@ -115,8 +121,7 @@ void AddBenchCommand(CLI::App& app) {
       estimators.push_back(std::move(e));
     }
     t = std::chrono::steady_clock::now();
-    flight.compare.methods.clear();
-    const ComparisonResult r = RunComparison(flight, estimators);
+    const ComparisonResult r = RunComparison(flight, estimators, CompareOptions{});
     const double t_cmp = Seconds(t);
     std::snprintf(what, sizeof what, "%.3f s per flight-hour, %.0fx real time", t_cmp / hours,
                   hours * 3600.0 / t_cmp);

@@ -6,9 +6,9 @@
 
 #include "commands.h"
 #include "compare_outputs.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/harness/compare.h"
 #include "driftlab/io/flight_loader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/output_dir.h"
 #include "estimator_factory.h"
 
@@ -31,13 +31,12 @@ void AddCompareCommand(CLI::App& app) {
       ->delimiter(',');
   cmd->add_flag("--no-figures", args->no_figures, "skip the PNG figures and report.html");
   cmd->callback([args]() {
-    Flight flight = io::LoadFlight(args->flight);
-    if (!args->methods.empty()) {
-      CheckMethodList(args->methods, "--methods");
-      flight.compare.methods = args->methods;
-    }
+    if (!args->methods.empty()) CheckMethodList(args->methods, "--methods");
+    io::FlightSetup setup = io::LoadFlightSetup(args->flight);
+    const Flight& flight = setup.flight;
+    if (!args->methods.empty()) setup.compare.methods = args->methods;
     io::OutputDir dir(args->out, "compare", flight.input_files);
-    const CompareOutputs out = RunAndWriteComparison(flight, dir.temp_path(), !args->no_figures,
+    const CompareOutputs out = RunAndWriteComparison(setup, dir.temp_path(), !args->no_figures,
                                                      /*progress=*/true);
     dir.Commit();
     std::printf("%s", out.table.c_str());

@@ -3,10 +3,10 @@
 #include <string>
 
 #include "commands.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/io/drift_io.h"
 #include "driftlab/io/flight_loader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/output_dir.h"
 #include "estimator_factory.h"
 #include "summary_json.h"
@@ -27,8 +27,10 @@ void AddEstimateCommand(CLI::App& app) {
   cmd->add_flag("--smooth", args->smooth, "kalman: also run the RTS backward pass (kalman_rts)");
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->callback([args]() {
-    const Flight flight = io::LoadFlight(args->flight);
+    const io::FlightSetup setup = io::LoadFlightSetup(args->flight);
+    const Flight& flight = setup.flight;
     for (const std::string& w : flight.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const std::string& n : flight.model.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
     std::vector<std::string> methods = {args->method};
     if (args->smooth) {
       if (args->method != "kalman") throw InputError("--smooth", "only applies to --method kalman");
@@ -38,9 +40,10 @@ void AddEstimateCommand(CLI::App& app) {
     Json summary;
     summary["flight"] = flight.name;
     summary["duration_s"] = flight.DurationS();
+    summary["model"] = ModelJson(flight.model);
     Json jm;
     for (const std::string& m : methods) {
-      auto est = MakeEstimator(m);
+      auto est = MakeEstimator(m, setup);
       std::fprintf(stderr, "estimate: %s on %s (%.0f s of flight)...\n", m.c_str(),
                    flight.name.c_str(), flight.DurationS());
       const auto t0 = std::chrono::steady_clock::now();

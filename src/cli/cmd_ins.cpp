@@ -5,10 +5,10 @@
 #include <string>
 
 #include "commands.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/ins/free_inertial.h"
 #include "driftlab/io/flight_loader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/nav_io.h"
 #include "driftlab/io/output_dir.h"
 #include "driftlab/io/text_writer.h"

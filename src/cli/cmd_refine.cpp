@@ -36,12 +36,13 @@ void AddRefineCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->callback([args]() {
 #if DRIFTLAB_HAVE_SOLVERS
-    const Flight flight = io::LoadFlight(args->flight);
+    const io::FlightSetup setup = io::LoadFlightSetup(args->flight);
+    const Flight& flight = setup.flight;
     io::OutputDir dir(args->out, "refine", flight.input_files);
     std::fprintf(stderr, "refine: smoother on %s (%.0f s of flight)...\n", flight.name.c_str(),
                  flight.DurationS());
     const auto t0 = std::chrono::steady_clock::now();
-    solvers::SmootherRun run = solvers::RunSmoother(flight, flight.smoother);
+    solvers::SmootherRun run = solvers::RunSmoother(flight, setup.smoother);
     const std::vector<ImuSample> imu = solvers::CorrectedImu(flight, run.drift_b, run.accel_bias_b);
     const std::vector<NavState> nav = solvers::RefinedTrajectory(flight, run);
     run.estimate.wall_s =
@@ -53,6 +54,7 @@ void AddRefineCommand(CLI::App& app) {
     Json summary;
     summary["flight"] = flight.name;
     summary["duration_s"] = flight.DurationS();
+    summary["model"] = ModelJson(flight.model);
     Json jm;
     jm["smoother"] = EstimateJson(run.estimate, flight);
     summary["methods"] = jm;

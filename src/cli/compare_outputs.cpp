@@ -68,11 +68,12 @@ void WriteOnboardBias(const std::string& path, const OnboardGyroBias& ob, TimeNs
   w.Close();
 }
 
-void WriteEffectiveConfig(const std::string& path, const Flight& flight) {
+void WriteEffectiveConfig(const std::string& path, const io::FlightSetup& setup) {
+  const Flight& flight = setup.flight;
   YAML::Node n = YAML::LoadFile(flight.config_path);
   YAML::Node compare = n["compare"];
-  compare["methods"] = flight.compare.methods;
-  compare["transient_band_deg_per_h"] = flight.compare.transient_band_deg_per_h;
+  compare["methods"] = setup.compare.methods;
+  compare["transient_band_deg_per_h"] = setup.compare.transient_band_deg_per_h;
   YAML::Node ins = n["ins"];
   ins["vertical"] = flight.ins.vertical == VerticalMode::kDamped ? "damped" : "free";
   ins["vertical_time_constant_s"] = flight.ins.vertical_time_constant_s;
@@ -106,10 +107,11 @@ std::string ResultsCsvRow(const ResultRow& r) {
   return s;
 }
 
-CompareOutputs RunAndWriteComparison(const Flight& flight, const std::string& dir, bool figures,
-                                     bool progress) {
+CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::string& dir,
+                                     bool figures, bool progress) {
+  const Flight& flight = setup.flight;
   std::vector<std::unique_ptr<DriftEstimator>> estimators;
-  for (const std::string& m : flight.compare.methods) estimators.push_back(MakeEstimator(m));
+  for (const std::string& m : setup.compare.methods) estimators.push_back(MakeEstimator(m, setup));
 
   ProgressFn fn;
   if (progress) {
@@ -117,14 +119,17 @@ CompareOutputs RunAndWriteComparison(const Flight& flight, const std::string& di
       std::fprintf(stderr, "compare %s: [%d/%d] %s\n", flight.name.c_str(), i, n, step.c_str());
     };
   }
-  if (progress)
+  if (progress) {
     for (const std::string& w : flight.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  const ComparisonResult r = RunComparison(flight, estimators, fn);
+    for (const std::string& n : flight.model.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
+  }
+  const ComparisonResult r = RunComparison(flight, estimators, setup.compare, fn);
 
   CompareOutputs out;
   Json& j = out.summary;
   j["flight"] = flight.name;
   j["duration_s"] = flight.DurationS();
+  j["model"] = ModelJson(flight.model);
   if (flight.truth_drift_b) j["truth_drift_deg_per_h"] = DegPerHour(*flight.truth_drift_b);
   Json methods, after;
   for (const MethodComparison& m : r.methods) {
@@ -151,7 +156,7 @@ CompareOutputs RunAndWriteComparison(const Flight& flight, const std::string& di
   if (!flight.warnings.empty()) j["warnings"] = flight.warnings;
   j["wall_s"] = r.wall_s;
   WriteVelocityErrors(dir + "/velocity_error.csv", r);
-  WriteEffectiveConfig(dir + "/config.yaml", flight);
+  WriteEffectiveConfig(dir + "/config.yaml", setup);
 
   // The one-screen table.
   std::string& t = out.table;

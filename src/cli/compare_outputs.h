@@ -4,7 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "driftlab/io/flight.h"
+#include "driftlab/core/flight.h"
+#include "driftlab/io/flight_loader.h"
 #include "summary_json.h"
 
 namespace driftlab::cli {
@@ -24,11 +25,11 @@ struct CompareOutputs {
   std::vector<ResultRow> rows;
 };
 
-/// Run every method of flight.compare.methods and write summary.json, drift_<method>.csv,
+/// Run every method of setup.compare.methods and write summary.json, drift_<method>.csv,
 /// velocity_error.csv, config.yaml and (if figures) the PNGs and report.html into dir.
 /// progress: step lines on stderr.
-CompareOutputs RunAndWriteComparison(const Flight& flight, const std::string& dir, bool figures,
-                                     bool progress);
+CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::string& dir,
+                                     bool figures, bool progress);
 
 /// The header and rows of results.csv.
 std::string ResultsCsvHeader();

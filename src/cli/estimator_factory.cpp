@@ -2,27 +2,24 @@
 
 #include <algorithm>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/estimators/compensation_estimator.h"
 #include "driftlab/estimators/kalman_estimator.h"
-#include "driftlab/io/input_error.h"
 #if DRIFTLAB_HAVE_SOLVERS
 #include "driftlab/solvers/smoother_estimator.h"
 #endif
 
 namespace driftlab::cli {
 
-const std::vector<std::string>& KnownMethods() {
-  static const std::vector<std::string> kMethods = {"kalman", "kalman_rts", "compensation",
-                                                    "smoother"};
-  return kMethods;
-}
+const std::vector<std::string>& KnownMethods() { return MethodNames(); }
 
-std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method) {
-  if (method == "kalman") return std::make_unique<KalmanEstimator>(/*smooth=*/false);
-  if (method == "kalman_rts") return std::make_unique<KalmanEstimator>(/*smooth=*/true);
-  if (method == "compensation") return std::make_unique<CompensationEstimator>();
+std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method,
+                                              const io::FlightSetup& setup) {
+  if (method == "kalman") return std::make_unique<KalmanEstimator>(setup.kalman, false);
+  if (method == "kalman_rts") return std::make_unique<KalmanEstimator>(setup.kalman, true);
+  if (method == "compensation") return std::make_unique<CompensationEstimator>(setup.compensation);
 #if DRIFTLAB_HAVE_SOLVERS
-  if (method == "smoother") return std::make_unique<solvers::SmootherEstimator>();
+  if (method == "smoother") return std::make_unique<solvers::SmootherEstimator>(setup.smoother);
 #endif
   std::string known;
   for (const auto& m : KnownMethods()) known += (known.empty() ? "" : "|") + m;

@@ -7,15 +7,17 @@
 #include <vector>
 
 #include "driftlab/estimators/estimator.h"
+#include "driftlab/io/flight_loader.h"
 
 namespace driftlab::cli {
 
-/// Method names accepted on the command line, in report order.
+/// Method names accepted on the command line, in report order (harness MethodNames()).
 const std::vector<std::string>& KnownMethods();
 
-/// One estimator by name (kalman, kalman_rts, compensation, smoother); throws InputError for
-/// an unknown name.
-std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method);
+/// One estimator by name (kalman, kalman_rts, compensation, smoother) with its options from the
+/// flight file; throws InputError for an unknown name.
+std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method,
+                                              const io::FlightSetup& setup);
 
 /// Throws InputError (naming `where`) when a list of methods is empty, names an unknown method
 /// or names one twice (it would run twice and write its columns twice).

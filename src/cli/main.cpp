@@ -3,7 +3,7 @@
 #include <exception>
 
 #include "commands.h"
-#include "driftlab/io/input_error.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/io/output_dir.h"
 
 int main(int argc, char** argv) {

@@ -52,4 +52,14 @@ void WriteJson(const std::string& path, const Json& j) {
   w.Close();
 }
 
+Json ModelJson(const FlightModel& m) {
+  Json j;
+  j["grade"] = m.grade;  // the preset of every value that names "grade" or "default" as source
+  Json values = Json::object();
+  for (const ModelEntry& e : m.entries) values[e.key] = {{"value", e.value}, {"source", e.source}};
+  j["values"] = values;
+  j["notes"] = m.notes;
+  return j;
+}
+
 }  // namespace driftlab::cli

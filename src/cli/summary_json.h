@@ -16,6 +16,10 @@ Json DegPerHour(const Vec3& rad_per_s);
 /// {"drift_deg_per_h", "sigma_deg_per_h", ["error_deg_per_h"], "wall_s", "diagnostics", ...}.
 Json EstimateJson(const DriftEstimate& e, const Flight& flight);
 Json StatsJson(const VelocityErrorStats& s);
+/// The flight model: {"grade", "values": {key: {"value", "source"}}, "notes": [...]}: every
+/// effective value a method used, where it came from (grade, imu, initial, gnss, a method's
+/// section, default).
+Json ModelJson(const FlightModel& m);
 /// Write JSON to a file (pretty-printed).
 void WriteJson(const std::string& path, const Json& j);
 

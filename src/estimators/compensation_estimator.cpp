@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/manoeuvre_detector.h"
 #include "driftlab/ins/error_model.h"
 #include "driftlab/ins/ins_runner.h"
-#include "driftlab/io/input_error.h"
 
 namespace driftlab {
 
@@ -111,13 +111,13 @@ double MedianGnssIntervalS(const std::vector<GnssSample>& gnss) {
 /// The loop itself: rides in the mechanization through the InsObserver hooks.
 class CompensationLoop : public InsObserver {
  public:
-  CompensationLoop(const Flight& flight, DriftEstimate* out)
-      : o_(flight.compensation),
+  CompensationLoop(const Flight& flight, const CompensationOptions& options, DriftEstimate* out)
+      : o_(options),
         out_(out),
-        detector_(flight.compensation.manoeuvre),
-        batches_(flight.compensation.batch_s),
-        hold_raw_b_(flight.compensation.hold_tau_s),
-        hold_f_n_(flight.compensation.hold_tau_s) {
+        detector_(options.manoeuvre),
+        batches_(options.batch_s),
+        hold_raw_b_(options.hold_tau_s),
+        hold_f_n_(options.hold_tau_s) {
     gravity_mps2_ = earth::NormalGravity(flight.initial.lat_rad, flight.initial.h_m);
     k1_ = o_.k1_per_s;
     k2_ = CompensationK2(k1_, gravity_mps2_);
@@ -369,12 +369,12 @@ class CompensationLoop : public InsObserver {
 
 DriftEstimate CompensationEstimator::Run(const Flight& flight) {
   std::string why;
-  if (!flight.compensation.Validate(&why)) throw InputError("compensation", why);
+  if (!options_.Validate(&why)) throw InputError("compensation", why);
   if (flight.imu.empty()) throw InputError("compensation", "the flight has no IMU records");
   DriftEstimate e;
   e.method = name();
   Strapdown ins(flight.initial);
-  CompensationLoop loop(flight, &e);
+  CompensationLoop loop(flight, options_, &e);
   RunInertial(flight, ins, &loop);
   loop.Finish(flight);
   return e;

@@ -35,43 +35,4 @@ bool CompensationOptions::Validate(std::string* why) const {
   return true;
 }
 
-void LoadCompensationOptions(io::YamlMap& m, CompensationOptions* o) {
-  m.Get("k1_per_s", &o->k1_per_s, io::Range::Positive(10.0));
-  if (m.Has("k2_per_m")) {
-    double ignored = 0.0;
-    m.Get("k2_per_m", &ignored);  // marks the key as read, so it is reported once, here
-    m.Error("k2_per_m", "K2 = K1^2 / (2 g) is derived from k1_per_s (damping 0.707), not set");
-  }
-  std::string s = o->projection == DriftProjection::kHeadingOnly ? "heading_only" : "full";
-  if (m.GetEnum("projection", {"full", "heading_only"}, &s))
-    o->projection = s == "heading_only" ? DriftProjection::kHeadingOnly : DriftProjection::kFull;
-  m.Get("settle_s", &o->settle_s, io::Range::NonNegative(1.0e5));
-  m.Get("gnss_gap_s", &o->gnss_gap_s, io::Range::NonNegative(1.0e5));
-  s = o->open_loop == OpenLoopFeedback::kZero     ? "zero"
-      : o->open_loop == OpenLoopFeedback::kK1Zero ? "k1_zero"
-                                                  : "hold";
-  if (m.GetEnum("open_loop", {"hold", "zero", "k1_zero"}, &s)) {
-    o->open_loop = s == "zero"      ? OpenLoopFeedback::kZero
-                   : s == "k1_zero" ? OpenLoopFeedback::kK1Zero
-                                    : OpenLoopFeedback::kHold;
-  }
-  m.Get("hold_tau_s", &o->hold_tau_s, io::Range::Positive(1.0e6));
-  m.Get("batch_s", &o->batch_s, io::Range::Positive(1.0e5));
-  m.Get("history_rate_hz", &o->history_rate_hz, io::Range::Closed(1.0e-3, 1000.0));
-  s = o->history == CompensationHistory::kRaw ? "raw" : "running_mean";
-  if (m.GetEnum("history", {"running_mean", "raw"}, &s))
-    o->history = s == "raw" ? CompensationHistory::kRaw : CompensationHistory::kRunningMean;
-
-  io::YamlMap mm = m.Child("manoeuvre");
-  ManoeuvreOptions& d = o->manoeuvre;
-  mm.Get("enabled", &d.enabled);
-  mm.Get("turn_rate_on_deg_s", &d.turn_rate_on_deg_s, io::Range::Positive(1000.0));
-  mm.Get("turn_rate_off_deg_s", &d.turn_rate_off_deg_s, io::Range::Positive(1000.0));
-  mm.Get("horiz_accel_on_mps2", &d.horiz_accel_on_mps2, io::Range::Positive(1000.0));
-  mm.Get("horiz_accel_off_mps2", &d.horiz_accel_off_mps2, io::Range::Positive(1000.0));
-  mm.Get("filter_tau_s", &d.filter_tau_s, io::Range::NonNegative(1.0e4));
-  mm.CheckUnknown();
-  m.CheckUnknown();
-}
-
 }  // namespace driftlab

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/kalman_track.h"
-#include "driftlab/io/input_error.h"
 
 namespace driftlab {
 namespace {
@@ -23,7 +23,7 @@ std::string Fmt(const char* fmt, Args... args) {
 
 DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const KalmanOptions& o = flight.kalman;
+  const KalmanOptions& o = options_;
   std::string why;
   if (!o.Validate(&why)) throw InputError(flight.config_path, "kalman: " + why);
   if (flight.imu.empty())

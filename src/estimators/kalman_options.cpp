@@ -76,34 +76,4 @@ bool KalmanOptions::Validate(std::string* why) const {
   return true;
 }
 
-void LoadKalmanOptions(io::YamlMap& m, KalmanOptions* o) {
-  std::string s;
-  if (m.GetEnum("mode", {"open_loop", "closed_loop"}, &s))
-    o->mode = s == "open_loop" ? KalmanMode::kOpenLoop : KalmanMode::kClosedLoop;
-  if (m.GetEnum("model", {"full", "paper"}, &s))
-    o->model = s == "paper" ? ErrorModelKind::kPaper : ErrorModelKind::kFull;
-  if (m.GetEnum("projection", {"full", "heading_only"}, &s))
-    o->projection = s == "heading_only" ? DriftProjection::kHeadingOnly : DriftProjection::kFull;
-  m.Get("accel_bias_states", &o->accel_bias_states);
-  m.Get("propagation_interval_s", &o->propagation_interval_s, io::Range::Positive(60.0));
-  m.Get("max_prediction_gap_s", &o->max_prediction_gap_s, io::Range::Positive(1.0e5));
-  m.Get("gate_chi2", &o->gate_chi2, io::Range::NonNegative(1.0e6));
-  m.Get("max_gate_lockout_s", &o->max_gate_lockout_s, io::Range::NonNegative(1.0e6));
-  m.Get("history_interval_s", &o->history_interval_s, io::Range::NonNegative(1.0e5));
-  m.Get("drift_sigma_deg_per_h", &o->drift_sigma_deg_per_h,
-        io::Range::Positive(units::kMaxDriftDegPerH));
-  m.Get("attitude_sigma_deg", &o->attitude_sigma_deg, io::Range::Positive(90.0));
-  m.Get("heading_sigma_deg", &o->heading_sigma_deg, io::Range::Positive(180.0));
-  m.Get("velocity_sigma_mps", &o->velocity_sigma_mps, io::Range::Positive(1000.0));
-  m.Get("accel_bias_sigma_mps2", &o->accel_bias_sigma_mps2, io::Range::Positive(10.0));
-  m.Get("arw_deg_per_sqrt_h", &o->arw_deg_per_sqrt_h, io::Range::NonNegative(100.0));
-  m.Get("vrw_mps_per_sqrt_h", &o->vrw_mps_per_sqrt_h, io::Range::NonNegative(100.0));
-  m.Get("drift_rw_deg_per_h_per_sqrt_h", &o->drift_rw_deg_per_h_per_sqrt_h,
-        io::Range::NonNegative(1.0e4));
-  m.Get("accel_bias_rw_mps2_per_sqrt_h", &o->accel_bias_rw_mps2_per_sqrt_h,
-        io::Range::NonNegative(10.0));
-  m.Get("gnss_sigma_v_mps", &o->gnss_sigma_v_mps, io::Range::NonNegative(100.0));
-  m.CheckUnknown();
-}
-
 }  // namespace driftlab

@@ -8,6 +8,12 @@
 
 namespace driftlab {
 
+const std::vector<std::string>& MethodNames() {
+  static const std::vector<std::string> names = {"kalman", "kalman_rts", "compensation",
+                                                 "smoother"};
+  return names;
+}
+
 double TransientTimeS(const std::vector<DriftHistorySample>& history, TimeNs t0_ns,
                       const Vec3& reference_b, const Vec3& sigma_final_b, double band_floor) {
   if (history.empty()) return kNaN;
@@ -35,7 +41,7 @@ double TransientTimeS(const std::vector<DriftHistorySample>& history, TimeNs t0_
 
 ComparisonResult RunComparison(const Flight& flight,
                                const std::vector<std::unique_ptr<DriftEstimator>>& estimators,
-                               const ProgressFn& progress) {
+                               const CompareOptions& options, const ProgressFn& progress) {
   const auto t_start = std::chrono::steady_clock::now();
   const int steps = 1 + 2 * static_cast<int>(estimators.size());
   int step = 0;
@@ -47,7 +53,7 @@ ComparisonResult RunComparison(const Flight& flight,
   report("free-inertial run with raw gyros");
   out.before = RunFreeInertial(flight, Vec3::Zero(), /*keep_nav=*/false);
 
-  const double band_floor = flight.compare.transient_band_deg_per_h * units::kDegPerHourToRadPerSec;
+  const double band_floor = options.transient_band_deg_per_h * units::kDegPerHourToRadPerSec;
   for (const auto& est : estimators) {
     MethodComparison m;
     report(est->name() + ": estimating");

@@ -1,5 +1,7 @@
 #include "driftlab/ins/ins_runner.h"
 
+#include "driftlab/core/earth.h"
+
 namespace driftlab {
 
 NavState Interpolate(const NavState& a, const NavState& b, TimeNs t_ns) {
@@ -15,17 +17,36 @@ NavState Interpolate(const NavState& a, const NavState& b, TimeNs t_ns) {
   return s;
 }
 
+GnssSample AtImu(const GnssSample& gnss, const NavState& at, const Vec3& w_ib_b,
+                 const Vec3& lever_arm_b_m) {
+  const Mat3 C_n_b = at.C_n_b();
+  const Vec3 w_in_n =
+      earth::EarthRateN(at.lat_rad) + earth::TransportRateN(at.v_n, at.lat_rad, at.h_m);
+  const Vec3 w_nb_b = w_ib_b - C_n_b.transpose() * w_in_n;
+  GnssSample g = gnss;
+  g.v_n -= C_n_b * w_nb_b.cross(lever_arm_b_m);
+  g.h_m -= (C_n_b * lever_arm_b_m).z();
+  return g;
+}
+
 void RunInertial(const Flight& flight, Strapdown& ins, InsObserver* observer) {
   ins.SetVerticalDamping(flight.ins.vertical, flight.ins.vertical_time_constant_s);
   size_t g = 0;
   const size_t n_gnss = flight.gnss.size();
   while (g < n_gnss && flight.gnss[g].t_ns <= ins.state().t_ns) ++g;
+  const Vec3& arm = flight.model.lever_arm_b_m;
+  const bool has_arm = arm.squaredNorm() > 0.0;
   for (const ImuSample& s : flight.imu) {
+    const TimeNs t_prev = ins.state().t_ns;
     ins.Update(s);
     if (observer) observer->OnImu(ins, s);
     while (g < n_gnss && flight.gnss[g].t_ns <= s.t_ns) {
-      const GnssSample& gs = flight.gnss[g];
-      const NavState at = Interpolate(ins.previous_state(), ins.state(), gs.t_ns);
+      const NavState at = Interpolate(ins.previous_state(), ins.state(), flight.gnss[g].t_ns);
+      // The antenna is not at the IMU: every mismatch compares the IMU's velocity with the
+      // antenna's taken back to the IMU (the same as v + C_n_b (w_nb_b x l) against the GNSS).
+      const GnssSample gs =
+          has_arm ? AtImu(flight.gnss[g], at, s.dtheta_b / DtSeconds(t_prev, s.t_ns), arm)
+                  : flight.gnss[g];
       if (observer) observer->OnGnss(ins, gs, at);
       ins.SetHeightReference(gs.t_ns, gs.h_m, gs.v_n.z());
       ++g;

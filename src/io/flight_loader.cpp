@@ -5,25 +5,20 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/io/csv_reader.h"
+#include "driftlab/io/flight_model_yaml.h"
 #include "driftlab/io/gnss_reader.h"
 #include "driftlab/io/gyro_course_check.h"
 #include "driftlab/io/imu_reader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/input_file.h"
+#include "driftlab/io/method_options.h"
 #include "driftlab/io/nav_io.h"
 #include "driftlab/io/onboard_reader.h"
 #include "driftlab/io/strict_yaml.h"
 
 namespace driftlab {
-
-bool InsOptions::Validate(std::string* why) const {
-  if (!(vertical_time_constant_s > 0.0))
-    return *why = "ins.vertical_time_constant_s must be > 0", false;
-  if (!(nav_rate_hz > 0.0)) return *why = "ins.nav_rate_hz must be > 0", false;
-  return true;
-}
 
 namespace io {
 namespace fs = std::filesystem;
@@ -45,12 +40,13 @@ void CheckFile(YamlMap& m, const std::string& key, const std::string& path) {
 
 }  // namespace
 
-Flight LoadFlight(const std::string& yaml_path) {
+FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   const YAML::Node root = LoadYamlFile(yaml_path);
   auto errors = std::make_shared<YamlErrors>(yaml_path);
   YamlMap top(root, "", errors);
 
-  Flight f;
+  FlightSetup setup;
+  Flight& f = setup.flight;
   f.config_path = yaml_path;
   f.name = fs::path(yaml_path).stem().string();
   top.Get("name", &f.name);
@@ -69,7 +65,6 @@ Flight LoadFlight(const std::string& yaml_path) {
   std::string unit_check = "error";
   imu.GetEnum("gyro_unit_check", {"error", "warn", "off"}, &unit_check);
   if (!top.Has("imu")) top.Error("imu", "missing required section");
-  imu.CheckUnknown();
 
   // --- gnss ---
   YamlMap gnss = top.Child("gnss");
@@ -81,7 +76,6 @@ Flight LoadFlight(const std::string& yaml_path) {
   gnss.Get("sigma_v_mps", &gnss_opt.sigma_v_mps, Range::Positive(kMaxSigmaVMps));
   gnss.Get("sigma_pos_m", &gnss_opt.sigma_pos_m, Range::Positive(kMaxSigmaPosM));
   if (!top.Has("gnss")) top.Error("gnss", "missing required section");
-  gnss.CheckUnknown();
 
   // --- truth (optional) ---
   std::string truth_file;
@@ -121,6 +115,13 @@ Flight LoadFlight(const std::string& yaml_path) {
   init.Require("pitch_deg", &att_deg_pitch, Range{-90.0, 90.0, true, true});
   init.Require("heading_deg", &att_deg_heading, Range::Symmetric(360.0));
   if (!top.Has("initial")) top.Error("initial", "missing required section");
+  // The flight model: declared once, for every method.
+  f.model = LoadFlightModel(imu, init, gnss);
+  imu_opt.C_b_s = DcmFromEuler({units::DegToRad(f.model.mounting_deg.x()),
+                                units::DegToRad(f.model.mounting_deg.y()),
+                                units::DegToRad(f.model.mounting_deg.z())});
+  imu.CheckUnknown();
+  gnss.CheckUnknown();
   init.CheckUnknown();
   double end_t_s = std::numeric_limits<double>::infinity();
   top.Get("end_t_s", &end_t_s, Range::Symmetric(CsvReader::kMaxAbsTimeS));
@@ -138,33 +139,38 @@ Flight LoadFlight(const std::string& yaml_path) {
 
   // --- estimators ---
   {
+    // Each method starts from the flight model; its own section overrides.
     YamlMap k = top.Child("kalman");
-    LoadKalmanOptions(k, &f.kalman);
-    if (!f.kalman.Validate(&why)) k.Error("", why);
+    setup.kalman = KalmanOptionsFor(f.model);
+    LoadKalmanOptions(k, &setup.kalman);
+    if (!setup.kalman.Validate(&why)) k.Error("", why);
+    RecordMethodSources(k, setup.kalman, &f.model);
     YamlMap c = top.Child("compensation");
-    LoadCompensationOptions(c, &f.compensation);
-    if (!f.compensation.Validate(&why)) c.Error("", why);
+    LoadCompensationOptions(c, &setup.compensation);
+    if (!setup.compensation.Validate(&why)) c.Error("", why);
     YamlMap s = top.Child("smoother");
-    LoadSmootherOptions(s, &f.smoother);
-    if (!f.smoother.Validate(&why)) s.Error("", why);
+    setup.smoother = SmootherOptionsFor(f.model);
+    LoadSmootherOptions(s, &setup.smoother);
+    if (!setup.smoother.Validate(&why)) s.Error("", why);
+    RecordMethodSources(s, setup.smoother, &f.model);
   }
   {
     YamlMap c = top.Child("compare");
-    if (c.Get("methods", &f.compare.methods)) {
-      const std::vector<std::string> known = {"kalman", "kalman_rts", "compensation", "smoother"};
-      for (const std::string& m : f.compare.methods)
+    if (c.Get("methods", &setup.compare.methods)) {
+      const std::vector<std::string>& known = MethodNames();
+      for (const std::string& m : setup.compare.methods)
         if (std::find(known.begin(), known.end(), m) == known.end())
           c.Error("methods",
                   "unknown method '" + m + "' (expected kalman|kalman_rts|compensation|smoother)");
-      if (f.compare.methods.empty()) c.Error("methods", "expected at least one method");
-      for (size_t i = 0; i < f.compare.methods.size(); ++i)
+      if (setup.compare.methods.empty()) c.Error("methods", "expected at least one method");
+      for (size_t i = 0; i < setup.compare.methods.size(); ++i)
         for (size_t k = 0; k < i; ++k)
-          if (f.compare.methods[i] == f.compare.methods[k])
-            c.Error("methods", "method '" + f.compare.methods[i] + "' is named twice");
+          if (setup.compare.methods[i] == setup.compare.methods[k])
+            c.Error("methods", "method '" + setup.compare.methods[i] + "' is named twice");
     }
-    c.Get("transient_band_deg_per_h", &f.compare.transient_band_deg_per_h,
+    c.Get("transient_band_deg_per_h", &setup.compare.transient_band_deg_per_h,
           Range::Positive(units::kMaxDriftDegPerH));
-    if (!(f.compare.transient_band_deg_per_h > 0.0))
+    if (!(setup.compare.transient_band_deg_per_h > 0.0))
       c.Error("transient_band_deg_per_h", "expected > 0");
     c.CheckUnknown();
   }
@@ -204,10 +210,18 @@ Flight LoadFlight(const std::string& yaml_path) {
   const TimeNs t0_req = SecondsToNs(t0_s);
   const TimeNs tol = 1000;  // 1 us
   TimeNs t0 = log.t_start_ns;
+  // The IMU time convention: a first row at or before initial.t_s only opens the log; a first
+  // row after it, by at most imu.max_gap_s, is the increment over (initial.t_s, its t_s].
+  bool first_row_is_increment = false;
   if (t0_req + tol < log.t_start_ns) {
-    throw InputError(yaml_path, "initial.t_s = " + std::to_string(t0_s) +
-                                    " s is before the IMU log starts (" +
-                                    std::to_string(NsToSeconds(log.t_start_ns)) + " s)");
+    const double lead_s = DtSeconds(t0_req, log.t_start_ns);
+    if (lead_s > imu_opt.max_gap_s)
+      throw InputError(yaml_path, "initial.t_s = " + std::to_string(t0_s) +
+                                      " s is before the IMU log starts (" +
+                                      std::to_string(NsToSeconds(log.t_start_ns)) +
+                                      " s) by more than imu.max_gap_s");
+    first_row_is_increment = true;
+    t0 = t0_req;
   }
   auto first_after = std::upper_bound(log.samples.begin(), log.samples.end(), t0_req + tol,
                                       [](TimeNs t, const ImuSample& s) { return t < s.t_ns; });
@@ -227,6 +241,17 @@ Flight LoadFlight(const std::string& yaml_path) {
                          " s is used (imu.on_gap: split)");
     t_end = gap.from_ns;
     break;
+  }
+  if (first_row_is_increment) {
+    ImuSample first;
+    first.t_ns = log.t_start_ns;
+    const double dt = DtSeconds(t0, first.t_ns);
+    first.dtheta_b = log.rates ? Vec3(log.first_a * dt) : log.first_a;
+    first.dvel_b = log.rates ? Vec3(log.first_b * dt) : log.first_b;
+    f.imu.push_back(first);
+    f.model.notes.push_back("imu: the first row (t = " + std::to_string(NsToSeconds(first.t_ns)) +
+                            " s) is the increment from initial.t_s (" + std::to_string(t0_s) +
+                            " s) on: the log starts after the initial state");
   }
   for (auto it = first_after; it != log.samples.end() && it->t_ns <= t_end; ++it)
     f.imu.push_back(*it);
@@ -270,8 +295,10 @@ Flight LoadFlight(const std::string& yaml_path) {
   att.pitch_rad = units::DegToRad(att_deg_pitch);
   att.heading_rad = units::DegToRad(att_deg_heading);
   f.initial = MakeNavState(t0, units::DegToRad(lat_deg), units::DegToRad(lon_deg), h_m, v_enu, att);
-  return f;
+  return setup;
 }
+
+Flight LoadFlight(const std::string& yaml_path) { return LoadFlightSetup(yaml_path).flight; }
 
 }  // namespace io
 }  // namespace driftlab

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <memory>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/io/csv_reader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/text_writer.h"
 
 namespace driftlab::io {
@@ -147,7 +147,10 @@ ImuLog ReadImu(const std::string& path, const ImuReadOptions& o) {
       r.Fail("specific force of " + Fmt(f.cwiseAbs().maxCoeff()) + " m/s^2 is implausible (limit " +
              Fmt(kMaxSpecificForceMps2) + " m/s^2)");
     if (!have_prev) {
-      log.t_start_ns = SecondsToNs(t);  // the first row only opens the first interval
+      log.t_start_ns = SecondsToNs(t);  // the first row opens the first interval...
+      log.first_a = C * a;              // ...or is the increment from initial.t_s (loader)
+      log.first_b = C * b;
+      log.rates = c.rates;
     } else if (!log.gaps.empty() && log.gaps.back().to_ns == SecondsToNs(t)) {
       // The row after a gap only opens the next interval: no increment spans the gap.
     } else {

@@ -5,7 +5,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "driftlab/io/input_error.h"
+#include "driftlab/core/input_error.h"
 
 namespace driftlab::io {
 

@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/io/csv_reader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/text_writer.h"
 
 namespace driftlab::io {

@@ -1,8 +1,8 @@
 #include "driftlab/io/onboard_reader.h"
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/io/csv_reader.h"
 #include "driftlab/io/imu_reader.h"
-#include "driftlab/io/input_error.h"
 
 namespace driftlab::io {
 

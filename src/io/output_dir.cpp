@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "driftlab/io/input_error.h"
+#include "driftlab/core/input_error.h"
 
 namespace driftlab::io {
 namespace fs = std::filesystem;

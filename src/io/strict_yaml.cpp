@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "driftlab/io/input_error.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/io/input_file.h"
 
 namespace driftlab::io {

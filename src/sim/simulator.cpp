@@ -1,16 +1,14 @@
 #include "driftlab/sim/simulator.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include "driftlab/core/earth.h"
 #include "driftlab/core/units.h"
-#include "driftlab/io/gnss_reader.h"
-#include "driftlab/io/imu_reader.h"
-#include "driftlab/io/nav_io.h"
-#include "driftlab/io/text_writer.h"
 
 namespace driftlab::sim {
 
@@ -34,6 +32,10 @@ SimOutput Simulate(const Scenario& sc, const SimulateOptions& opt) {
   out.initial = traj.truth.front().nav;
   out.gnss_latency_s = sc.gnss.latency_s;
   out.gnss_sigma_v_mps = sc.gnss.sigma_v_mps;
+  if (!opt.perfect_sensors) {
+    out.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
+    out.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
+  }
   out.drift_b = sc.imu.gyro_drift_deg_per_h * units::kDegPerHourToRadPerSec;
 
   std::mt19937_64 rng(opt.seed);
@@ -105,37 +107,15 @@ Flight ToFlight(const SimOutput& sim) {
   f.truth_drift_b = sim.drift_b;
   f.initial = sim.initial;
   f.gnss_latency_s = sim.gnss_latency_s;
+  if (sim.arw_deg_per_sqrt_h > 0.0) {
+    f.model.arw_deg_per_sqrt_h = sim.arw_deg_per_sqrt_h;
+    f.model.entries.push_back({"imu.arw_deg_per_sqrt_h", sim.arw_deg_per_sqrt_h, "imu"});
+  }
+  if (sim.vrw_mps_per_sqrt_h > 0.0) {
+    f.model.vrw_mps_per_sqrt_h = sim.vrw_mps_per_sqrt_h;
+    f.model.entries.push_back({"imu.vrw_mps_per_sqrt_h", sim.vrw_mps_per_sqrt_h, "imu"});
+  }
   return f;
-}
-
-void WriteSimulation(const SimOutput& sim, const std::string& dir) {
-  std::vector<ImuSample> imu;
-  imu.reserve(sim.imu.size() + 1);
-  ImuSample first;
-  first.t_ns = sim.initial.t_ns;  // opens the first interval
-  imu.push_back(first);
-  imu.insert(imu.end(), sim.imu.begin(), sim.imu.end());
-  io::WriteImuIncrements(dir + "/imu.csv", imu);
-  io::WriteGnss(dir + "/gnss.csv", sim.gnss);
-  io::WriteNav(dir + "/truth.csv", sim.truth);
-
-  const Vec3 d = sim.drift_b * units::kRadPerSecToDegPerHour;
-  const NavState& s0 = sim.initial;
-  const EulerAngles e = s0.euler();
-  io::TextWriter w(dir + "/flight.yaml");
-  w.Printf("# Written by driftlab simulate. Paths are relative to this file.");
-  w.Printf("name: %s", sim.name.c_str());
-  w.Printf("imu: {file: imu.csv, format: increments, axes: rfu}");
-  w.Printf("gnss: {file: gnss.csv, latency_s: %.6f, sigma_v_mps: %.6f}", sim.gnss_latency_s,
-           sim.gnss_sigma_v_mps);
-  w.Printf("truth: {file: truth.csv, drift_deg_per_h: [%.9g, %.9g, %.9g]}", d.x(), d.y(), d.z());
-  w.Printf("initial: {t_s: %.9f, lat_deg: %.12f, lon_deg: %.12f, h_m: %.6f,", NsToSeconds(s0.t_ns),
-           units::RadToDeg(s0.lat_rad), units::RadToDeg(s0.lon_rad), s0.h_m);
-  w.Printf("          v_enu_mps: [%.9f, %.9f, %.9f],", s0.v_n.x(), s0.v_n.y(), s0.v_n.z());
-  w.Printf("          roll_deg: %.10f, pitch_deg: %.10f, heading_deg: %.10f}",
-           units::RadToDeg(e.roll_rad), units::RadToDeg(e.pitch_rad),
-           units::RadToDeg(e.heading_rad));
-  w.Close();
 }
 
 }  // namespace driftlab::sim

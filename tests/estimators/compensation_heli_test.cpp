@@ -24,11 +24,11 @@ const sim::Scenario& HeliScenarioOnce() {
   return sc;
 }
 const Flight& HeliFlight() {
-  static const Flight f = sim::ToFlight(sim::Simulate(HeliScenarioOnce(), {1}));
+  static const test::OptFlight f = sim::ToFlight(sim::Simulate(HeliScenarioOnce(), {1}));
   return f;
 }
 const DriftEstimate& HeliEstimate() {
-  static const DriftEstimate e = CompensationEstimator().Run(HeliFlight());
+  static const DriftEstimate e = CompensationEstimator(CompensationOptions{}).Run(HeliFlight());
   return e;
 }
 
@@ -155,7 +155,7 @@ TEST(CompensationHeli, GapsInManoeuvresAndTheMeanIgnoresThem) {
 
   // The mean ignores them: spoil every GNSS velocity the loop did not use by 3 m/s east; the
   // estimate and its history do not change by a bit.
-  Flight spoiled = f;
+  test::OptFlight spoiled = f;
   int n_spoiled = 0;
   for (size_t i = 0; i < e.diagnostics.innovations.size(); ++i) {
     if (e.diagnostics.innovations[i].used) continue;
@@ -164,7 +164,7 @@ TEST(CompensationHeli, GapsInManoeuvresAndTheMeanIgnoresThem) {
     ++n_spoiled;
   }
   EXPECT_GT(n_spoiled, 2500);
-  const DriftEstimate s = CompensationEstimator().Run(spoiled);
+  const DriftEstimate s = CompensationEstimator(spoiled.compensation).Run(spoiled);
   EXPECT_EQ(s.drift_b.x(), e.drift_b.x());
   EXPECT_EQ(s.drift_b.y(), e.drift_b.y());
   EXPECT_EQ(s.sigma_b.x(), e.sigma_b.x());
@@ -179,22 +179,22 @@ TEST(CompensationHeli, LatencyIsHandledAtTheTimeOfValidity) {
   const DriftEstimate& e = HeliEstimate();
   // The same epochs logged 0.7 s late (the paper's latency): the flight carries the time of
   // validity, the loop compares there, nothing changes.
-  Flight late = f;
+  test::OptFlight late = f;
   late.gnss_latency_s = 0.7;
   for (GnssSample& g : late.gnss) g.t_log_ns = g.t_ns + SecondsToNs(0.7);
-  const DriftEstimate el = CompensationEstimator().Run(late);
+  const DriftEstimate el = CompensationEstimator(late.compensation).Run(late);
   EXPECT_EQ(el.drift_b.x(), e.drift_b.x());
   EXPECT_EQ(el.drift_b.y(), e.drift_b.y());
   // Comparing at the logging time instead would see the turn's acceleration times the latency
   // (2.6 m/s^2 x 0.7 s) in the mismatch: the turns' innovations show it.
-  Flight naive = late;
+  test::OptFlight naive = late;
   naive.gnss.clear();
   for (GnssSample g : late.gnss) {
     g.t_ns = g.t_log_ns;
     if (g.t_ns <= naive.imu.back().t_ns) naive.gnss.push_back(g);
   }
   naive.compensation.manoeuvre.enabled = false;
-  Flight right = f;
+  test::OptFlight right = f;
   right.compensation.manoeuvre.enabled = false;
   const std::vector<Window> w = Manoeuvres(HeliScenarioOnce().profile);
   const auto turn_rms = [&](const DriftEstimate& d) {
@@ -207,8 +207,8 @@ TEST(CompensationHeli, LatencyIsHandledAtTheTimeOfValidity) {
       }
     return std::sqrt(s / n);
   };
-  const double rms_right = turn_rms(CompensationEstimator().Run(right));
-  const double rms_naive = turn_rms(CompensationEstimator().Run(naive));
+  const double rms_right = turn_rms(CompensationEstimator(right.compensation).Run(right));
+  const double rms_naive = turn_rms(CompensationEstimator(naive.compensation).Run(naive));
   std::printf("closed loop through the turns: |dV| RMS %.3f m/s at validity, %.3f at log time\n",
               rms_right, rms_naive);
   EXPECT_LT(rms_right, 0.3);
@@ -217,9 +217,9 @@ TEST(CompensationHeli, LatencyIsHandledAtTheTimeOfValidity) {
 }
 
 TEST(CompensationHeli, HeadingOnlyAgreesInLevelFlight) {
-  Flight f = HeliFlight();
+  test::OptFlight f = HeliFlight();
   f.compensation.projection = DriftProjection::kHeadingOnly;
-  const DriftEstimate h = CompensationEstimator().Run(f);
+  const DriftEstimate h = CompensationEstimator(f.compensation).Run(f);
   const DriftEstimate& e = HeliEstimate();
   // The usable epochs are level except the steady climb (pitch 5.7 deg for 60 s): 1e-4 relative.
   std::printf("heading_only vs full: x %.5f vs %.5f, y %.5f vs %.5f deg/h\n", h.drift_b.x() / kDegH,
@@ -233,13 +233,13 @@ TEST(CompensationHeli, HeadingOnlyDiffersInBankedTurns) {
   // projections see the same w_c_n (the projection only maps it to the body). In a coordinated
   // turn (pitch 0, roll r = atan(V psi' / g) = 15 deg) C_n_b^T = Ry(r)^T Rz(H): the full x is
   // cos(r) times the heading-only x, y is the same; in level flight they agree.
-  Flight f = HeliFlight();
+  test::OptFlight f = HeliFlight();
   f.compensation.manoeuvre.enabled = false;
   f.compensation.history = CompensationHistory::kRaw;
   f.compensation.history_rate_hz = 10.0;
-  const DriftEstimate full = CompensationEstimator().Run(f);
+  const DriftEstimate full = CompensationEstimator(f.compensation).Run(f);
   f.compensation.projection = DriftProjection::kHeadingOnly;
-  const DriftEstimate head = CompensationEstimator().Run(f);
+  const DriftEstimate head = CompensationEstimator(f.compensation).Run(f);
   ASSERT_EQ(full.history.size(), head.history.size());
 
   const std::vector<Window> w = Manoeuvres(HeliScenarioOnce().profile);
@@ -284,9 +284,9 @@ TEST(CompensationHeli, WithoutTheGapsTheTurnsWouldBiasTheMean) {
   // acceleration (2.6 m/s^2) in dV' = f_n x Phi, the projection C_n_b drift_b turns faster than
   // the loop follows, and the loop reads both as tilt. Kept in the mean they cost tenths of a
   // deg/h; that is what the gaps are for.
-  Flight f = HeliFlight();
+  test::OptFlight f = HeliFlight();
   f.compensation.manoeuvre.enabled = false;
-  const DriftEstimate all = CompensationEstimator().Run(f);
+  const DriftEstimate all = CompensationEstimator(f.compensation).Run(f);
   const Vec3 err_all = (all.drift_b - *f.truth_drift_b) / kDegH;
   const Vec3 err = (HeliEstimate().drift_b - *f.truth_drift_b) / kDegH;
   std::printf("error with the turns in the mean: x %.4f, y %.4f deg/h (gaps: %.4f, %.4f)\n",
@@ -321,8 +321,8 @@ TEST(CompensationHeli, OutagesOpenTheLoopAndHoldingTheFeedbackKeepsTheInsClose) 
   sc.profile.segments[2].duration_s = 300.0;
   sc.profile.segments[4].duration_s = 200.0;
   sc.gnss.outages = {{300.0, 150.0}};
-  const Flight f = sim::ToFlight(sim::Simulate(sc, {3}));
-  const DriftEstimate e = CompensationEstimator().Run(f);
+  const test::OptFlight f = sim::ToFlight(sim::Simulate(sc, {3}));
+  const DriftEstimate e = CompensationEstimator(f.compensation).Run(f);
   const Vec3 truth = *f.truth_drift_b;
   double outages = 0.0, outage_s = 0.0;
   for (const auto& [k, v] : e.diagnostics.figures) {
@@ -351,13 +351,13 @@ TEST(CompensationHeli, OutagesOpenTheLoopAndHoldingTheFeedbackKeepsTheInsClose) 
   // closed loop keeps a standing tilt Phi = 2 (C d) / K1 (20 s of drift, 2.4e-4 rad) balanced by
   // f_c; drop f_c and it accelerates the INS at g Phi (0.35 m/s over 150 s); drop w_c too and
   // the platform also drifts at the full 2.5 deg/h (1.8e-3 rad, ~1.3 m/s).
-  Flight z = f, k1z = f;
+  test::OptFlight z = f, k1z = f;
   z.compensation.open_loop = OpenLoopFeedback::kZero;
   k1z.compensation.open_loop = OpenLoopFeedback::kK1Zero;
   const TimeNs gap = SecondsToNs(1.0);
   const auto r_hold = Reentries(e, gap);
-  const auto r_zero = Reentries(CompensationEstimator().Run(z), gap);
-  const auto r_k1z = Reentries(CompensationEstimator().Run(k1z), gap);
+  const auto r_zero = Reentries(CompensationEstimator(z.compensation).Run(z), gap);
+  const auto r_k1z = Reentries(CompensationEstimator(k1z.compensation).Run(k1z), gap);
   ASSERT_EQ(r_hold.size(), 3u);  // after the outage and the two turns
   ASSERT_EQ(r_zero.size(), 3u);
   ASSERT_EQ(r_k1z.size(), 3u);

@@ -13,6 +13,7 @@
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/compensation_estimator.h"
 #include "driftlab/io/flight_loader.h"
+#include "driftlab/io/simulation_files.h"
 #include "driftlab/sim/simulator.h"
 #include "test_util.h"
 
@@ -34,11 +35,11 @@ class CompensationRealFlight : public ::testing::TestWithParam<const char*> {};
 TEST_P(CompensationRealFlight, RunsWritesAHistoryAndGivesFiniteNumbers) {
   const std::string path = test::SourcePath(GetParam());
   if (!fs::exists(path)) GTEST_SKIP() << path << " not there";
-  Flight f = io::LoadFlight(path);
+  test::OptFlight f = test::FromSetup(io::LoadFlightSetup(path));
 
   // As configured. These flights manoeuvre almost all the time (median |w_nb| 11-25 deg/s,
   // |a_h| 2-6 m/s^2), so the defaults leave next to nothing usable: the history is mostly gaps.
-  const DriftEstimate e = CompensationEstimator().Run(f);
+  const DriftEstimate e = CompensationEstimator(f.compensation).Run(f);
   EXPECT_EQ(e.method, "compensation");
   ASSERT_FALSE(e.history.empty());
   EXPECT_NEAR(static_cast<double>(e.history.size()), f.DurationS() * f.compensation.history_rate_hz,
@@ -60,7 +61,7 @@ TEST_P(CompensationRealFlight, RunsWritesAHistoryAndGivesFiniteNumbers) {
   f.compensation.k1_per_s = 0.5;
   f.compensation.settle_s = 10.0;
   f.compensation.batch_s = 20.0;
-  const DriftEstimate c = CompensationEstimator().Run(f);
+  const DriftEstimate c = CompensationEstimator(f.compensation).Run(f);
   EXPECT_TRUE(std::isfinite(c.drift_b.x()) && std::isfinite(c.drift_b.y()));
   EXPECT_TRUE(std::isfinite(c.sigma_b.x()) && std::isfinite(c.sigma_b.y()));
   EXPECT_TRUE(std::isnan(c.drift_b.z()));
@@ -86,7 +87,7 @@ TEST(CompensationCli, EstimateWritesDriftCsvAndSummaryJsonWithZNull) {
   sc.imu.rate_hz = 50;
   sc.gnss.latency_s = 0.7;
   fs::create_directories(tmp / "flight");
-  sim::WriteSimulation(sim::Simulate(sc, {}), tmp / "flight");
+  io::WriteSimulation(sim::Simulate(sc, {}), tmp / "flight");
   const auto r = test::RunCli("estimate " + (tmp / "flight/flight.yaml") +
                               " --method compensation --out " + (tmp / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -138,8 +139,9 @@ TEST(CompensationConsistency, BatchMeansStandardErrorIsNotOptimistic) {
   double sum = 0.0, err2 = 0.0, sig = 0.0;
   const int n = 10;
   for (int k = 0; k < n; ++k) {
-    const Flight f = sim::ToFlight(sim::Simulate(sc, {static_cast<std::uint64_t>(100 + k)}));
-    const DriftEstimate e = CompensationEstimator().Run(f);
+    const test::OptFlight f =
+        sim::ToFlight(sim::Simulate(sc, {static_cast<std::uint64_t>(100 + k)}));
+    const DriftEstimate e = CompensationEstimator(f.compensation).Run(f);
     const Eigen::Vector2d err = (e.drift_b - *f.truth_drift_b).head<2>();
     const Eigen::Vector2d s = e.sigma_b.head<2>();
     ASSERT_TRUE(std::isfinite(s.x()) && std::isfinite(s.y()));

@@ -10,9 +10,9 @@
 #include <memory>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/compensation_estimator.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/strict_yaml.h"
 #include "driftlab/sim/simulator.h"
 #include "test_util.h"
@@ -35,7 +35,7 @@ Flight StraightFlight(double duration_s, double heading_deg, const Vec3& drift_b
   sc.gnss.sigma_pos_m = 0.0;
   sim::SimulateOptions so;
   so.perfect_sensors = true;
-  Flight f = sim::ToFlight(sim::Simulate(sc, so));
+  test::OptFlight f = sim::ToFlight(sim::Simulate(sc, so));
   TimeNs prev = f.initial.t_ns;
   for (ImuSample& s : f.imu) {
     if (NsToSeconds(s.t_ns) > t_on_s + 1e-9) s.dtheta_b += drift_b * DtSeconds(prev, s.t_ns);
@@ -88,9 +88,9 @@ TEST(CompensationLoop, StepResponseHasDamping0707AndTimeConstant2OverK1) {
   const double t_step = 100.0;
   const Vec3 drift_b = Vec3(2.0, -1.5, 0.0) * kDegH;
   for (double k1 : {0.1, 0.2}) {
-    Flight f = StraightFlight(400.0, 0.0, drift_b, t_step);
+    test::OptFlight f = StraightFlight(400.0, 0.0, drift_b, t_step);
     f.compensation.k1_per_s = k1;
-    const DriftEstimate e = CompensationEstimator().Run(f);
+    const DriftEstimate e = CompensationEstimator(f.compensation).Run(f);
     // Before the step the loop rests at zero.
     for (double v : Mismatch(e, 0, 0.0, t_step)) ASSERT_LT(std::abs(v), 1e-5);
     for (int axis : {0, 1}) {
@@ -120,9 +120,9 @@ TEST(CompensationLoop, SteadyStateSignsAreTheConventions) {
   // gyros (Strapdown::SetGyroDrift, Flight::truth_drift_b).
   const Vec3 drift_b = Vec3(2.0, -1.5, 0.0) * kDegH;
   for (double heading_deg : {0.0, 90.0, 225.0}) {
-    Flight f = StraightFlight(600.0, heading_deg, drift_b, 0.0);
+    test::OptFlight f = StraightFlight(600.0, heading_deg, drift_b, 0.0);
     f.compensation.history = CompensationHistory::kRaw;
-    const DriftEstimate e = CompensationEstimator().Run(f);
+    const DriftEstimate e = CompensationEstimator(f.compensation).Run(f);
     const double g = earth::NormalGravity(f.initial.lat_rad, f.initial.h_m);
     const double k2 = CompensationK2(f.compensation.k1_per_s, g);
     const earth::Radii R = earth::RadiiAt(f.initial.lat_rad);
@@ -154,8 +154,8 @@ TEST(CompensationLoop, HeadingErrorBiasesTheRateFeedbackAsPredicted) {
   // Heading north at 50 m/s: w_N = Omega cos(lat), w_E = -V/R.
   const double dz = 5.0 * kDegH;
   const double duration_s = 1200.0;
-  Flight f = StraightFlight(duration_s, 0.0, Vec3(0.0, 0.0, dz), 0.0);
-  const DriftEstimate e = CompensationEstimator().Run(f);
+  test::OptFlight f = StraightFlight(duration_s, 0.0, Vec3(0.0, 0.0, dz), 0.0);
+  const DriftEstimate e = CompensationEstimator(f.compensation).Run(f);
   const earth::Radii R = earth::RadiiAt(f.initial.lat_rad);
   const double w_n = earth::kOmegaIe * std::cos(f.initial.lat_rad);
   const double w_e = -50.0 / (R.R_M + f.initial.h_m);
@@ -170,8 +170,8 @@ TEST(CompensationLoop, HeadingErrorBiasesTheRateFeedbackAsPredicted) {
 
 TEST(CompensationLoop, K2IsDerivedForDamping0707) {
   EXPECT_NEAR(CompensationK2(0.1, 10.0), 0.0005, 1e-15);  // the paper's K2 for K1 = 0.1
-  Flight f = StraightFlight(60.0, 0.0, Vec3::Zero(), 0.0);
-  const DriftEstimate e = CompensationEstimator().Run(f);
+  test::OptFlight f = StraightFlight(60.0, 0.0, Vec3::Zero(), 0.0);
+  const DriftEstimate e = CompensationEstimator(f.compensation).Run(f);
   double damping = 0.0, tau = 0.0, k2 = 0.0;
   for (const auto& [k, v] : e.diagnostics.figures) {
     if (k == "damping") damping = v;
@@ -187,7 +187,7 @@ TEST(CompensationLoop, K2IsDerivedForDamping0707) {
 // --- options -------------------------------------------------------------------------------
 
 CompensationOptions Load(const std::string& yaml) {
-  return test::LoadOptionsSection(yaml, "compensation", &LoadCompensationOptions);
+  return test::LoadOptionsSection(yaml, "compensation", &io::LoadCompensationOptions);
 }
 
 TEST(CompensationOptions, DefaultsAndStrictLoading) {
@@ -252,9 +252,9 @@ TEST(CompensationOptions, ValidateRangesAndTheEstimatorRefusesBadOptions) {
   o.history_rate_hz = 0.0;
   EXPECT_FALSE(o.Validate(&why));
 
-  Flight f = StraightFlight(10.0, 0.0, Vec3::Zero(), 0.0);
+  test::OptFlight f = StraightFlight(10.0, 0.0, Vec3::Zero(), 0.0);
   f.compensation.batch_s = -1.0;
-  EXPECT_THROW(CompensationEstimator().Run(f), InputError);
+  EXPECT_THROW(CompensationEstimator(f.compensation).Run(f), InputError);
 }
 
 }  // namespace

@@ -73,13 +73,13 @@ struct LockoutRun {
 LockoutRun RunWithHeadingError(double max_gate_lockout_s) {
   sim::Scenario sc = test::TwentyMinuteHeli(1.0);
   const sim::SimOutput s = sim::Simulate(sc, {});
-  Flight f = sim::ToFlight(s);
+  test::OptFlight f = sim::ToFlight(s);
   EulerAngles e = f.initial.euler();
   e.heading_rad += units::DegToRad(20.0);
   const NavState& i = f.initial;
   f.initial = MakeNavState(i.t_ns, i.lat_rad, i.lon_rad, i.h_m, i.v_n, e);
   f.kalman.max_gate_lockout_s = max_gate_lockout_s;
-  KalmanEstimator k;
+  KalmanEstimator k(f.kalman);
   return {k.Run(f), s.drift_b};
 }
 

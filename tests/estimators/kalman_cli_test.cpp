@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "driftlab/io/simulation_files.h"
 #include "driftlab/sim/simulator.h"
 #include "test_util.h"
 
@@ -32,7 +33,7 @@ TEST(KalmanCli, EstimateWritesDriftCsvAndSummaryJson) {
   sc.profile.segments.resize(4);  // 13 minutes
   sc.imu.rate_hz = 50;
   sc.gnss.latency_s = 0.7;
-  sim::WriteSimulation(sim::Simulate(sc, {}), (dir / "flight").string());
+  io::WriteSimulation(sim::Simulate(sc, {}), (dir / "flight").string());
   {
     std::ofstream y(dir / "flight" / "flight.yaml", std::ios::app);
     y << "kalman: {mode: closed_loop, history_interval_s: 10.0, drift_sigma_deg_per_h: 5.0}\n";
@@ -68,7 +69,7 @@ TEST(KalmanCli, UnknownKalmanKeyIsAnInputError) {
   sc.profile.segments.resize(1);
   sc.profile.segments[0].duration_s = 20.0;
   sc.imu.rate_hz = 50;
-  sim::WriteSimulation(sim::Simulate(sc, {}), (dir / "flight").string());
+  io::WriteSimulation(sim::Simulate(sc, {}), (dir / "flight").string());
   {
     std::ofstream y(dir / "flight" / "flight.yaml", std::ios::app);
     y << "kalman: {mode: closed_loop, arw_deg_per_h: 0.1}\n";

@@ -23,7 +23,7 @@ TEST(KalmanConsistency, AverageDriftNeesInsideTheChiSquareBand) {
   Vec3 err_sum = Vec3::Zero();
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const sim::SimOutput so = sim::Simulate(sc, {static_cast<std::uint64_t>(seed)});
-    const Flight f = sim::ToFlight(so);
+    const test::OptFlight f = sim::ToFlight(so);
     const KalmanTrack tr = RunKalmanClosedLoop(f, f.kalman, false);
     const Vec3 e = tr.drift_b.back() - so.drift_b;
     const Mat3 P = tr.P_final.block<3, 3>(kDriftX, kDriftX);

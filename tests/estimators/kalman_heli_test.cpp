@@ -45,22 +45,22 @@ class KalmanHeli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     sim_ = new sim::SimOutput(sim::Simulate(test::HeliScenario(), {}));
-    flight_ = new Flight(sim::ToFlight(*sim_));
+    flight_ = new test::OptFlight(sim::ToFlight(*sim_));
   }
   static void TearDownTestSuite() {
     delete flight_;
     delete sim_;
   }
   static sim::SimOutput* sim_;
-  static Flight* flight_;
+  static test::OptFlight* flight_;
 };
 sim::SimOutput* KalmanHeli::sim_ = nullptr;
-Flight* KalmanHeli::flight_ = nullptr;
+test::OptFlight* KalmanHeli::flight_ = nullptr;
 
 TEST_F(KalmanHeli, DefaultModeMeetsTheBoundsWithinThreeSigma) {
   ASSERT_GT(flight_->DurationS(), 3590.0);
   EXPECT_EQ(flight_->kalman.mode, KalmanMode::kClosedLoop);  // the default
-  const DriftEstimate e = KalmanEstimator().Run(*flight_);
+  const DriftEstimate e = KalmanEstimator(flight_->kalman).Run(*flight_);
   EXPECT_EQ(e.method, "kalman");
   ExpectWithinBounds(e, *flight_, "kalman (closed loop)");
   // Consistent innovations: the mean NIS of a 2-dof measurement is 2.
@@ -80,9 +80,9 @@ TEST_F(KalmanHeli, DefaultModeMeetsTheBoundsWithinThreeSigma) {
 // m/s and the linearisation is strained; the errors are small in deg/h but several sigma, which
 // is why the closed loop is the default.
 TEST_F(KalmanHeli, OpenLoopIsStrainedByTheHourLongFreeInertialRun) {
-  Flight f = *flight_;
+  test::OptFlight f = *flight_;
   f.kalman.mode = KalmanMode::kOpenLoop;
-  const DriftEstimate e = KalmanEstimator().Run(f);
+  const DriftEstimate e = KalmanEstimator(f.kalman).Run(f);
   const Vec3 err = ErrorDegH(e, f);
   const Vec3 z = (e.drift_b - *f.truth_drift_b).cwiseQuotient(e.sigma_b);
   std::printf("kalman (open loop): error [%.4f, %.4f, %.4f] deg/h = [%.1f, %.1f, %.1f] sigma\n",
@@ -95,8 +95,8 @@ TEST_F(KalmanHeli, OpenLoopIsStrainedByTheHourLongFreeInertialRun) {
 // RTS: for constant drifts the smoothed history is the whole-flight estimate at every epoch,
 // i.e. flat at the final filtered value with the final sigma.
 TEST_F(KalmanHeli, RtsHistoryIsFlatAtTheFinalFilteredEstimate) {
-  const DriftEstimate f = KalmanEstimator(false).Run(*flight_);
-  KalmanEstimator rts(true);
+  const DriftEstimate f = KalmanEstimator(flight_->kalman, false).Run(*flight_);
+  KalmanEstimator rts(flight_->kalman, true);
   EXPECT_EQ(rts.name(), "kalman_rts");
   const DriftEstimate s = rts.Run(*flight_);
   EXPECT_EQ(s.method, "kalman_rts");
@@ -124,7 +124,7 @@ TEST_F(KalmanHeli, RtsHistoryIsFlatAtTheFinalFilteredEstimate) {
 // directly by the velocity errors) settle in minutes, z (the heading drift, observable only
 // through turns) after the second turn, in the paper's 10-20 min.
 TEST_F(KalmanHeli, TransientIsReported) {
-  const DriftEstimate e = KalmanEstimator().Run(*flight_);
+  const DriftEstimate e = KalmanEstimator(flight_->kalman).Run(*flight_);
   const Vec3 t_2sigma(Figure(e, "transient_x_s"), Figure(e, "transient_y_s"),
                       Figure(e, "transient_z_s"));
   const Vec3 t_01 = SettlingTimeS(e.history, e.drift_b, Vec3::Constant(0.1 / kDegH));
@@ -150,8 +150,8 @@ TEST(KalmanOutage, SigmasGrowNoUpdatesAndTheBoundsHold) {
   const double t0 = 1500.0, t1 = 1800.0;
   sc.gnss.outages = {{t0, t1 - t0}};
   const sim::SimOutput so = sim::Simulate(sc, {});
-  const Flight f = sim::ToFlight(so);
-  const DriftEstimate e = KalmanEstimator().Run(f);
+  const test::OptFlight f = sim::ToFlight(so);
+  const DriftEstimate e = KalmanEstimator(f.kalman).Run(f);
   ExpectWithinBounds(e, f, "kalman with a 5-min outage");
   for (const InnovationSample& in : e.diagnostics.innovations) {
     const double t = NsToSeconds(in.t_ns);
@@ -200,16 +200,16 @@ TEST(KalmanLatency, LatencyCorrectedMeetsTheBoundsUncorrectedIsWorse) {
   sim::Scenario sc = test::HeliScenario();
   sc.gnss.latency_s = 0.7;
   const sim::SimOutput so = sim::Simulate(sc, {});
-  const Flight corrected = sim::ToFlight(so);
+  const test::OptFlight corrected = sim::ToFlight(so);
   ASSERT_DOUBLE_EQ(corrected.gnss_latency_s, 0.7);
   ASSERT_EQ(corrected.gnss[10].t_log_ns - corrected.gnss[10].t_ns, SecondsToNs(0.7));
-  Flight uncorrected = corrected;
+  test::OptFlight uncorrected = corrected;
   uncorrected.gnss_latency_s = 0.0;
   for (GnssSample& g : uncorrected.gnss) g.t_ns = g.t_log_ns;
 
-  const DriftEstimate ec = KalmanEstimator().Run(corrected);
+  const DriftEstimate ec = KalmanEstimator(corrected.kalman).Run(corrected);
   ExpectWithinBounds(ec, corrected, "latency 0.7 s corrected");
-  const DriftEstimate eu = KalmanEstimator().Run(uncorrected);
+  const DriftEstimate eu = KalmanEstimator(uncorrected.kalman).Run(uncorrected);
   const Vec3 err_c = ErrorDegH(ec, corrected), err_u = ErrorDegH(eu, uncorrected);
   std::printf(
       "latency uncorrected: error [%.4f, %.4f, %.4f] deg/h, %ld of %ld epochs rejected "
@@ -223,7 +223,7 @@ TEST(KalmanLatency, LatencyCorrectedMeetsTheBoundsUncorrectedIsWorse) {
   EXPECT_GT(Figure(eu, "nis_mean"), Figure(ec, "nis_mean"));
 
   uncorrected.kalman.gate_chi2 = 0.0;  // no gate
-  const DriftEstimate en = KalmanEstimator().Run(uncorrected);
+  const DriftEstimate en = KalmanEstimator(uncorrected.kalman).Run(uncorrected);
   const Vec3 err_n = ErrorDegH(en, uncorrected);
   std::printf("latency uncorrected, no gate: error [%.4f, %.4f, %.4f] deg/h\n", err_n.x(),
               err_n.y(), err_n.z());
@@ -237,10 +237,10 @@ TEST(KalmanAccelBias, ExtraStatesAbsorbTheAccelerometerBias) {
   sim::Scenario sc = test::HeliScenario();
   sc.imu.accel_bias_mps2 = Vec3(0.003, -0.002, 0.0);
   const sim::SimOutput so = sim::Simulate(sc, {});
-  Flight f = sim::ToFlight(so);
-  const DriftEstimate without = KalmanEstimator().Run(f);
+  test::OptFlight f = sim::ToFlight(so);
+  const DriftEstimate without = KalmanEstimator(f.kalman).Run(f);
   f.kalman.accel_bias_states = true;
-  const DriftEstimate with = KalmanEstimator().Run(f);
+  const DriftEstimate with = KalmanEstimator(f.kalman).Run(f);
   const Vec3 err0 = ErrorDegH(without, f);
   const Vec3 sig0 = without.sigma_b * units::kRadPerSecToDegPerHour;
   std::printf("accel bias, 8 states: error [%.4f, %.4f, %.4f] deg/h, sigma [%.4f, %.4f, %.4f]\n",

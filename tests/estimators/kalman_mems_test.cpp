@@ -59,16 +59,16 @@ TEST(KalmanMems, ClosedLoopConvergesWhereOpenLoopDoesNot) {
   }
   ASSERT_GT(sc.profile.DurationS(), 3400.0);
   const sim::SimOutput so = sim::Simulate(sc, {});
-  Flight f = sim::ToFlight(so);
+  test::OptFlight f = sim::ToFlight(so);
   // The filter told what class of unit it is.
   f.kalman.drift_sigma_deg_per_h = 50.0;
   f.kalman.arw_deg_per_sqrt_h = 0.3;
   f.kalman.vrw_mps_per_sqrt_h = 0.05;
 
   f.kalman.mode = KalmanMode::kClosedLoop;
-  const DriftEstimate closed = KalmanEstimator().Run(f);
+  const DriftEstimate closed = KalmanEstimator(f.kalman).Run(f);
   f.kalman.mode = KalmanMode::kOpenLoop;
-  const DriftEstimate open = KalmanEstimator().Run(f);
+  const DriftEstimate open = KalmanEstimator(f.kalman).Run(f);
 
   const Vec3 ec = (closed.drift_b - so.drift_b) * units::kRadPerSecToDegPerHour;
   const Vec3 sc_ = closed.sigma_b * units::kRadPerSecToDegPerHour;

@@ -6,15 +6,15 @@
 
 #include <cmath>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
-#include "driftlab/io/input_error.h"
 #include "test_util.h"
 
 namespace driftlab {
 namespace {
 
 KalmanOptions Load(const std::string& yaml) {
-  return test::LoadOptionsSection(yaml, "kalman", &LoadKalmanOptions);
+  return test::LoadOptionsSection(yaml, "kalman", &io::LoadKalmanOptions);
 }
 
 std::string ErrorOf(const std::string& yaml) {

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <string>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/io/gnss_reader.h"
 #include "driftlab/io/imu_reader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/nav_io.h"
 #include "driftlab/io/onboard_reader.h"
 

@@ -7,8 +7,9 @@
 #include <filesystem>
 #include <string>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/io/flight_loader.h"
-#include "driftlab/io/input_error.h"
+#include "driftlab/io/scenario_loader.h"
 #include "driftlab/sim/scenario.h"
 
 namespace {
@@ -42,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const std::invalid_argument&) {
   }
   try {
-    driftlab::sim::LoadScenario(path);
+    driftlab::io::LoadScenario(path);
   } catch (const driftlab::InputError&) {
   }
   return 0;

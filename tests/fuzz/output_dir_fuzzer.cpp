@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "driftlab/io/input_error.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/io/output_dir.h"
 
 namespace fs = std::filesystem;
@@ -37,9 +38,14 @@ std::map<std::string, std::string> Snapshot(const fs::path& root) {
       std::ifstream in(it->path());
       what += ":" + std::string(std::istreambuf_iterator<char>(in), {});
     }
-    out[fs::relative(it->path(), root).string()] = what;
+    out[it->path().lexically_relative(root).string()] = what;
   }
   return out;
+}
+
+[[noreturn]] void Finding(const char* what, const std::string& path) {
+  std::fprintf(stderr, "output_dir_fuzzer: %s: %s\n", what, path.c_str());
+  std::abort();
 }
 
 bool Below(const std::string& path, const std::string& folder) {
@@ -106,19 +112,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // e.g. the parent path runs through a FIFO: refused without a change, checked below
   }
   const auto after = Snapshot(root);
-  if (!accepted && after != before) std::abort();  // a refusal changed something
+  if (!accepted && after != before) Finding("a refusal changed something", target_rel);
   for (const auto& [path, what] : before) {
     if (Below(path, target_rel)) continue;
     auto it = after.find(path);
-    if (it == after.end() || it->second != what) std::abort();  // touched outside the target
+    if (it == after.end() || it->second != what) Finding("touched outside the target", path);
   }
   for (const auto& [path, what] : after) {
     if (path.find(".tmp-") != std::string::npos || path.find(".old-") != std::string::npos)
-      std::abort();                                                     // something temporary left
-    if (!Below(path, target_rel) && !before.count(path)) std::abort();  // written outside
+      Finding("something temporary left", path);
+    // Written outside the target: only the missing parent folders of the target may appear.
+    if (!Below(path, target_rel) && !before.count(path) && !Below(target_rel, path))
+      Finding("written outside the target", path);
   }
   if (committed) {
-    if (!driftlab::io::IsResultFolder(target.string(), kind)) std::abort();
+    if (!driftlab::io::IsResultFolder(target.string(), kind)) Finding("no result", target_rel);
     // What was replaced was empty or a result of this kind without an input inside.
     bool had_user_data = false;
     for (const auto& [path, what] : before)
@@ -128,11 +136,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto marker = before.find(target_rel + "/" + driftlab::io::kResultMarker);
     const bool same_kind = marker != before.end() &&
                            marker->second.find("driftlab result: " + kind) != std::string::npos;
-    if (had_user_data && !same_kind) std::abort();
+    if (had_user_data && !same_kind) Finding("replaced a folder of the user's", target_rel);
     for (const std::string& in : inputs)
-      if (before.count(fs::relative(in, root).string()) &&
-          Below(fs::relative(in, root).string(), target_rel))
-        std::abort();  // an input was inside the replaced folder
+      if (before.count(fs::path(in).lexically_relative(root).string()) &&
+          Below(fs::path(in).lexically_relative(root).string(), target_rel))
+        Finding("replaced a folder holding an input", in);
   }
   return 0;
 }

@@ -8,7 +8,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "driftlab/io/input_error.h"
+#include "driftlab/core/input_error.h"
+#include "driftlab/io/scenario_loader.h"
 #include "driftlab/sim/scenario.h"
 #include "driftlab/sim/simulator.h"
 
@@ -20,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::fclose(f);
   driftlab::sim::Scenario sc;
   try {
-    sc = driftlab::sim::LoadScenario(path);
+    sc = driftlab::io::LoadScenario(path);
   } catch (const driftlab::InputError&) {
     return 0;
   }

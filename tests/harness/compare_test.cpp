@@ -53,10 +53,11 @@ TEST(Compare, KnownAnswerEstimatorRemovesTheDriftInducedVelocityError) {
   std::vector<std::unique_ptr<DriftEstimator>> est;
   est.push_back(std::make_unique<OracleEstimator>());
   int progress_calls = 0;
-  const ComparisonResult r = RunComparison(flight, est, [&](const std::string&, int i, int n) {
-    ++progress_calls;
-    EXPECT_LE(i, n);
-  });
+  const ComparisonResult r =
+      RunComparison(flight, est, CompareOptions{}, [&](const std::string&, int i, int n) {
+        ++progress_calls;
+        EXPECT_LE(i, n);
+      });
   EXPECT_EQ(progress_calls, 3);
   ASSERT_EQ(r.methods.size(), 1u);
   const MethodComparison& m = r.methods[0];

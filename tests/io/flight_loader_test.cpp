@@ -7,8 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
-#include "driftlab/io/input_error.h"
+#include "driftlab/io/simulation_files.h"
 #include "driftlab/sim/simulator.h"
 #include "test_util.h"
 
@@ -27,7 +28,7 @@ class FlightLoaderTest : public ::testing::Test {
     sc.imu.rate_hz = 50;
     sc.gnss.latency_s = 0.7;
     const sim::SimOutput s = sim::Simulate(sc, {});
-    sim::WriteSimulation(s, dir_.string());
+    io::WriteSimulation(s, dir_.string());
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string WriteYaml(const std::string& text) {

@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "cli_util.h"
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/io/flight_loader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/sim/simulator.h"
 #include "test_util.h"
 

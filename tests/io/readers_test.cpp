@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/io/csv_reader.h"
 #include "driftlab/io/gnss_reader.h"
 #include "driftlab/io/imu_reader.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/io/nav_io.h"
 #include "test_util.h"
 

@@ -7,6 +7,7 @@
 #include "driftlab/core/units.h"
 #include "driftlab/ins/free_inertial.h"
 #include "driftlab/io/flight_loader.h"
+#include "driftlab/io/simulation_files.h"
 #include "driftlab/sim/simulator.h"
 #include "test_util.h"
 
@@ -25,7 +26,7 @@ TEST(SimulateFiles, PerfectSensorFlightThroughTheFilesClosesTheRoundTrip) {
   const fs::path dir =
       fs::temp_directory_path() / ("driftlab_simfiles_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  sim::WriteSimulation(sim::Simulate(sc, {}), dir.string());
+  io::WriteSimulation(sim::Simulate(sc, {}), dir.string());
   const Flight f = io::LoadFlight((dir / "flight.yaml").string());
   fs::remove_all(dir);
 

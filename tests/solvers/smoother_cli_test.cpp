@@ -13,6 +13,7 @@
 #include "driftlab/io/flight_loader.h"
 #include "driftlab/io/imu_reader.h"
 #include "driftlab/io/nav_io.h"
+#include "driftlab/io/simulation_files.h"
 #include "driftlab/sim/simulator.h"
 #include "driftlab/solvers/refinement.h"
 #include "test_util.h"
@@ -29,7 +30,7 @@ void WriteFlight(const test::TempDir& dir, const std::string& smoother_yaml, dou
   sc.imu.rate_hz = 50;
   sc.gnss.latency_s = 0.7;
   fs::create_directories(dir.path() / "flight");
-  sim::WriteSimulation(sim::Simulate(sc, {}), dir / "flight");
+  io::WriteSimulation(sim::Simulate(sc, {}), dir / "flight");
   std::ofstream y(dir / "flight/flight.yaml", std::ios::app);
   y << smoother_yaml;
 }
@@ -60,8 +61,9 @@ TEST(SmootherCli, EstimateAndRefineWriteTheirFiles) {
 
   // imu.csv is the raw log minus the smoother's correction (the in-process run on the same
   // files gives the same correction), to the file's print precision.
-  const Flight flight = io::LoadFlight(yaml);
-  const solvers::SmootherRun run = solvers::RunSmoother(flight, flight.smoother);
+  const io::FlightSetup setup = io::LoadFlightSetup(yaml);
+  const Flight& flight = setup.flight;
+  const solvers::SmootherRun run = solvers::RunSmoother(flight, setup.smoother);
   const io::ImuLog log = io::ReadImu(dir / "ref/imu.csv", {});
   ASSERT_EQ(log.samples.size(), flight.imu.size());
   EXPECT_EQ(log.t_start_ns, flight.initial.t_ns);

@@ -7,8 +7,8 @@
 
 #include <memory>
 
+#include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
-#include "driftlab/io/input_error.h"
 #include "driftlab/solvers/smoother_estimator.h"
 #include "test_util.h"
 
@@ -16,9 +16,9 @@ namespace driftlab {
 namespace {
 
 SmootherOptions Load(const std::string& yaml, std::string* errors = nullptr) {
-  if (!errors) return test::LoadOptionsSection(yaml, "smoother", &LoadSmootherOptions);
+  if (!errors) return test::LoadOptionsSection(yaml, "smoother", &io::LoadSmootherOptions);
   try {
-    return test::LoadOptionsSection(yaml, "smoother", &LoadSmootherOptions);
+    return test::LoadOptionsSection(yaml, "smoother", &io::LoadSmootherOptions);
   } catch (const InputError& e) {
     *errors = e.what();
   }

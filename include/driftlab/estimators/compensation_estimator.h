@@ -21,15 +21,21 @@
 
 #include <string>
 
+#include "driftlab/estimators/compensation_options.h"
 #include "driftlab/estimators/estimator.h"
 
 namespace driftlab {
 
 class CompensationEstimator : public DriftEstimator {
  public:
+  explicit CompensationEstimator(const CompensationOptions& options) : options_(options) {}
   std::string name() const override { return "compensation"; }
-  /// Runs with flight.compensation. Throws InputError if those options are invalid.
+  /// Throws InputError if the options are invalid.
   DriftEstimate Run(const Flight& flight) override;
+  const CompensationOptions& options() const { return options_; }
+
+ private:
+  CompensationOptions options_;
 };
 
 /// K2 = K1^2 / (2 g), 1/m: the rate-feedback gain that gives the loop a damping of 1/sqrt(2).

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "driftlab/ins/error_model.h"
-#include "driftlab/io/strict_yaml.h"
 
 namespace driftlab {
 
@@ -77,8 +76,5 @@ struct CompensationOptions {
 
   bool Validate(std::string* why) const;
 };
-
-/// Read `compensation:` strictly (unknown keys are errors); ranges are checked by Validate.
-void LoadCompensationOptions(io::YamlMap& m, CompensationOptions* o);
 
 }  // namespace driftlab

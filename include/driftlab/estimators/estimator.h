@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "driftlab/io/flight.h"
+#include "driftlab/core/flight.h"
 
 namespace driftlab {
 

@@ -2,9 +2,10 @@
 //
 // State x = [dVE, dVN, PhiE, PhiN, PhiUP, wx, wy, wz (, bx, by)] (ins/error_model.h), measurement
 // z = V_INS - V_GNSS (E, N) at each GNSS time of validity (the paper's eq. 2). Open or closed
-// loop, prediction through outages, chi-square gating, RTS pass: see kalman_track.h. Options come
-// from the flight's `kalman:` section (kalman_options.h); the default is the closed loop, which
-// keeps the linearisation valid on the hour-long helicopter flight (see docs/math/kalman.md).
+// loop, prediction through outages, chi-square gating, RTS pass: see kalman_track.h. Options are
+// handed to the constructor (kalman_options.h; io/ reads them from the `kalman:` section); the
+// default is the closed loop, which keeps the linearisation valid on the hour-long helicopter
+// flight (see docs/math/kalman.md).
 //
 // name() is "kalman" (filtered history, final filtered estimate) or, constructed with
 // smooth = true, "kalman_rts" (RTS-smoothed history; for constant drifts its final value is the
@@ -14,16 +15,21 @@
 #include <string>
 
 #include "driftlab/estimators/estimator.h"
+#include "driftlab/estimators/kalman_options.h"
 
 namespace driftlab {
 
 class KalmanEstimator : public DriftEstimator {
  public:
-  explicit KalmanEstimator(bool smooth = false) : smooth_(smooth) {}
+  explicit KalmanEstimator(const KalmanOptions& options, bool smooth = false)
+      : options_(options), smooth_(smooth) {}
   std::string name() const override { return smooth_ ? "kalman_rts" : "kalman"; }
+  /// Throws InputError if the options are invalid.
   DriftEstimate Run(const Flight& flight) override;
+  const KalmanOptions& options() const { return options_; }
 
  private:
+  KalmanOptions options_;
   bool smooth_;
 };
 

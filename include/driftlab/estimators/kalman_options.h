@@ -30,7 +30,6 @@
 #include <string>
 
 #include "driftlab/ins/error_model.h"
-#include "driftlab/io/strict_yaml.h"
 
 namespace driftlab {
 
@@ -68,8 +67,5 @@ struct KalmanOptions {
 
   bool Validate(std::string* why) const;
 };
-
-/// Read the `kalman:` section strictly (unknown keys are errors).
-void LoadKalmanOptions(io::YamlMap& m, KalmanOptions* o);
 
 }  // namespace driftlab

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "driftlab/ins/error_model.h"
-#include "driftlab/io/strict_yaml.h"
 
 namespace driftlab {
 
@@ -77,8 +76,5 @@ struct SmootherOptions {
   ErrorModelOptions ErrorModel() const;
   bool Validate(std::string* why) const;
 };
-
-/// Read `smoother:` strictly; enums and numbers are checked by type here, ranges by Validate.
-void LoadSmootherOptions(io::YamlMap& m, SmootherOptions* o);
 
 }  // namespace driftlab

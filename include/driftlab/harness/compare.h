@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "driftlab/estimators/estimator.h"
+#include "driftlab/harness/compare_options.h"
 #include "driftlab/ins/free_inertial.h"
 
 namespace driftlab {
@@ -30,10 +31,10 @@ struct ComparisonResult {
 /// Progress of long work: the step (e.g. "kalman: estimating"), its index and the step count.
 using ProgressFn = std::function<void(const std::string& step, int index, int count)>;
 
-/// Run the protocol with the given estimators (in report order), flight.compare for the options.
+/// Run the protocol with the given estimators (in report order).
 ComparisonResult RunComparison(const Flight& flight,
                                const std::vector<std::unique_ptr<DriftEstimator>>& estimators,
-                               const ProgressFn& progress = {});
+                               const CompareOptions& options, const ProgressFn& progress = {});
 
 /// The transient time of a drift history: seconds from `t0_ns` to the first sample after which
 /// every estimated axis stays within max(2 sigma_final, band_floor) of `reference_b` (the truth

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "driftlab/io/flight.h"
+#include "driftlab/core/flight.h"
 
 namespace driftlab {
 

@@ -3,7 +3,8 @@
 // mechanization through InsObserver, so all of them share one loop.
 #pragma once
 
-#include "driftlab/io/flight.h"
+#include "driftlab/core/flight.h"
+#include "driftlab/ins/strapdown.h"
 
 namespace driftlab {
 
@@ -20,8 +21,14 @@ class InsObserver {
 /// Linear interpolation of position and velocity, slerp of attitude; t_ns in [a.t_ns, b.t_ns].
 NavState Interpolate(const NavState& a, const NavState& b, TimeNs t_ns);
 
+/// The GNSS sample taken from the antenna back to the IMU: velocity minus C_n_b (w_nb_b x l),
+/// height minus the vertical of C_n_b l (l = flight.model.lever_arm_b_m, body RFU, m).
+GnssSample AtImu(const GnssSample& gnss, const NavState& at, const Vec3& w_ib_b,
+                 const Vec3& lever_arm_b_m);
+
 /// Configure the vertical channel from the options and run over all IMU records. The vertical
 /// channel (if damped) takes its height reference from each GNSS epoch once it is reached.
+/// Observers see each GNSS sample at the IMU (AtImu) when the flight declares a lever arm.
 void RunInertial(const Flight& flight, Strapdown& ins, InsObserver* observer);
 
 }  // namespace driftlab

@@ -9,8 +9,9 @@
 
 #include <vector>
 
+#include "driftlab/core/flight.h"
+#include "driftlab/ins/strapdown.h"
 #include "driftlab/ins/error_model.h"
-#include "driftlab/io/flight.h"
 
 namespace driftlab {
 

@@ -11,11 +11,10 @@
 // No allocation per sample.
 #pragma once
 
-#include "driftlab/ins/nav_state.h"
+#include "driftlab/core/flight.h"
+#include "driftlab/core/nav_state.h"
 
 namespace driftlab {
-
-enum class VerticalMode { kFree, kDamped };
 
 class Strapdown {
  public:

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "driftlab/io/flight.h"
+#include "driftlab/core/flight.h"
 
 namespace driftlab::io {
 

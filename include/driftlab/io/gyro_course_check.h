@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "driftlab/io/flight.h"
+#include "driftlab/core/flight.h"
 
 namespace driftlab::io {
 

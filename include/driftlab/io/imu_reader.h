@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "driftlab/core/nav_state.h"
 #include "driftlab/core/rotation.h"
-#include "driftlab/ins/nav_state.h"
 
 namespace driftlab::io {
 
@@ -29,7 +29,11 @@ inline const char* kImuRatesHeader = "t_s,w_x_radps,w_y_radps,w_z_radps,f_x_mps2
 Mat3 AxesToRfu(const std::string& axes);
 
 struct ImuLog {
-  TimeNs t_start_ns = 0;           ///< the first row's time: it only opens the first interval
+  TimeNs t_start_ns = 0;  ///< the first row's time
+  /// The first row's values (increments, or rates for the rates format) in body RFU: used when
+  /// the initial state is before the log (the row is then the increment from initial.t_s on).
+  Vec3 first_a = Vec3::Zero(), first_b = Vec3::Zero();
+  bool rates = false;
   std::vector<ImuSample> samples;  ///< increments over (previous t, t], from the second row on
   struct Gap {
     TimeNs from_ns, to_ns;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "driftlab/ins/nav_state.h"
+#include "driftlab/core/nav_state.h"
 
 namespace driftlab::io {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "driftlab/io/flight.h"
+#include "driftlab/core/flight.h"
 
 namespace driftlab::io {
 

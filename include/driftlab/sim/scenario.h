@@ -1,5 +1,5 @@
 // A simulation scenario: the motion profile, the IMU error model and the GNSS model
-// (DESIGN section 7), loaded strictly from YAML.
+// (DESIGN section 7), as plain data; io/scenario_loader.h reads it from YAML.
 #pragma once
 
 #include <cstdint>
@@ -47,8 +47,5 @@ struct Scenario {
   double truth_rate_hz = 10.0;
   std::string source_path;
 };
-
-/// Load a scenario YAML; throws InputError listing every bad key.
-Scenario LoadScenario(const std::string& path);
 
 }  // namespace driftlab::sim

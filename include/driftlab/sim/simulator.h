@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "driftlab/io/flight.h"
+#include "driftlab/core/flight.h"
 #include "driftlab/sim/scenario.h"
 
 namespace driftlab::sim {
@@ -20,6 +20,9 @@ struct SimOutput {
   Vec3 drift_b = Vec3::Zero();   ///< constant gyro drift, rad/s
   double gnss_latency_s = 0.0;
   double gnss_sigma_v_mps = 0.05;
+  /// The sensor's true white noise (the flight model a simulated flight declares; 0 = none).
+  double arw_deg_per_sqrt_h = 0.0;
+  double vrw_mps_per_sqrt_h = 0.0;
 };
 
 struct SimulateOptions {
@@ -30,10 +33,8 @@ struct SimulateOptions {
 
 SimOutput Simulate(const Scenario& scenario, const SimulateOptions& options);
 
-/// A Flight in memory (as LoadFlight would give from the written files, latency included).
+/// A Flight in memory (as LoadFlight would give from the written files, latency included): its
+/// flight model declares the true ARW and VRW where they are > 0, the rest is the default.
 Flight ToFlight(const SimOutput& sim);
-
-/// Write imu.csv, gnss.csv, truth.csv and flight.yaml into dir (which must exist).
-void WriteSimulation(const SimOutput& sim, const std::string& dir);
 
 }  // namespace driftlab::sim

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "driftlab/core/flight.h"
 #include "driftlab/core/rotation.h"
 #include "driftlab/ins/linearized_flight.h"
-#include "driftlab/io/flight.h"
 
 namespace driftlab::solvers {
 

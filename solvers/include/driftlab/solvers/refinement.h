@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "driftlab/io/flight.h"
+#include "driftlab/core/flight.h"
 #include "driftlab/solvers/smoother_estimator.h"
 
 namespace driftlab::solvers {

@@ -50,21 +50,19 @@ struct SmootherRun {
   bool converged = false;
 };
 
-/// Run the iterated smoother on a flight with the given options (flight.smoother is ignored).
+/// Run the iterated smoother on a flight with the given options.
 /// Throws InputError for invalid options; never prints.
 SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& options);
 
 class SmootherEstimator : public DriftEstimator {
  public:
-  SmootherEstimator() = default;
-  /// Options other than the flight's own `smoother:` section (tests).
-  explicit SmootherEstimator(const SmootherOptions& options)
-      : options_(std::make_unique<SmootherOptions>(options)) {}
+  explicit SmootherEstimator(const SmootherOptions& options) : options_(options) {}
   std::string name() const override { return "smoother"; }
   DriftEstimate Run(const Flight& flight) override;
+  const SmootherOptions& options() const { return options_; }
 
  private:
-  std::unique_ptr<SmootherOptions> options_;
+  SmootherOptions options_;
 };
 
 }  // namespace driftlab::solvers

@@ -1,16 +1,16 @@
-// One flight as every estimator sees it: IMU increments in body RFU, GNSS at its time of
-// validity, optional truth, the initial state and the options of each job.
+// One flight as every method sees it, as plain data: IMU increments in body RFU, GNSS at its
+// time of validity, optional truth, the initial state and the flight model (the sensor's noise
+// and bias priors, how well the initial state is known, the antenna lever arm), declared once
+// for every method. No YAML and no method options here: io/ reads them, and each estimator is
+// handed its own options (docs/conventions.md).
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "driftlab/estimators/compensation_options.h"
-#include "driftlab/estimators/kalman_options.h"
-#include "driftlab/estimators/smoother_options.h"
-#include "driftlab/ins/nav_state.h"
-#include "driftlab/ins/strapdown.h"
+#include "driftlab/core/flight_model.h"
+#include "driftlab/core/nav_state.h"
 
 namespace driftlab {
 
@@ -23,20 +23,14 @@ struct GnssSample {
   double sigma_pos_m = 1.0;
 };
 
+enum class VerticalMode { kFree, kDamped };
+
 /// How the free-inertial runs treat the vertical channel and what they write.
 struct InsOptions {
   VerticalMode vertical = VerticalMode::kDamped;
   double vertical_time_constant_s = 10.0;
   double nav_rate_hz = 10.0;  ///< rate of nav.csv rows
   bool Validate(std::string* why) const;
-};
-
-/// What `compare` runs and how it scores (YAML section `compare:`).
-struct CompareOptions {
-  std::vector<std::string> methods = {"kalman", "compensation", "smoother"};
-  /// The transient ends when the estimate stays within max(2 sigma_final, this) of its
-  /// reference (the truth where known, else its own final value), deg/h.
-  double transient_band_deg_per_h = 0.1;
 };
 
 /// A reference series logged by the vehicle itself (e.g. the onboard EKF's gyro bias):
@@ -60,10 +54,7 @@ struct Flight {
   NavState initial;
   double gnss_latency_s = 0.0;
   InsOptions ins;
-  KalmanOptions kalman;
-  CompensationOptions compensation;
-  SmootherOptions smoother;
-  CompareOptions compare;
+  FlightModel model;
   std::optional<OnboardGyroBias> onboard_gyro_bias;
   /// What the loader changed or doubted (e.g. a flight split at an IMU gap), for the user.
   std::vector<std::string> warnings;

@@ -1,4 +1,5 @@
-// Bad files and bad configuration: raised in io/, caught in main, printed, exit code 2.
+// Bad files and bad configuration: raised where the input is read or checked, caught in main,
+// printed, exit code 2.
 #pragma once
 
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "driftlab/ins/nav_state.h"
+#include "driftlab/core/nav_state.h"
 
 namespace driftlab {
 

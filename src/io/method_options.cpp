@@ -1,0 +1,201 @@
+#include "driftlab/io/method_options.h"
+
+#include "driftlab/core/units.h"
+
+namespace driftlab::io {
+
+void LoadKalmanOptions(YamlMap& m, KalmanOptions* o) {
+  std::string s;
+  if (m.GetEnum("mode", {"open_loop", "closed_loop"}, &s))
+    o->mode = s == "open_loop" ? KalmanMode::kOpenLoop : KalmanMode::kClosedLoop;
+  if (m.GetEnum("model", {"full", "paper"}, &s))
+    o->model = s == "paper" ? ErrorModelKind::kPaper : ErrorModelKind::kFull;
+  if (m.GetEnum("projection", {"full", "heading_only"}, &s))
+    o->projection = s == "heading_only" ? DriftProjection::kHeadingOnly : DriftProjection::kFull;
+  m.Get("accel_bias_states", &o->accel_bias_states);
+  m.Get("propagation_interval_s", &o->propagation_interval_s, Range::Positive(60.0));
+  m.Get("max_prediction_gap_s", &o->max_prediction_gap_s, Range::Positive(1.0e5));
+  m.Get("gate_chi2", &o->gate_chi2, Range::NonNegative(1.0e6));
+  m.Get("max_gate_lockout_s", &o->max_gate_lockout_s, Range::NonNegative(1.0e6));
+  m.Get("history_interval_s", &o->history_interval_s, Range::NonNegative(1.0e5));
+  m.Get("drift_sigma_deg_per_h", &o->drift_sigma_deg_per_h,
+        Range::Positive(units::kMaxDriftDegPerH));
+  m.Get("attitude_sigma_deg", &o->attitude_sigma_deg, Range::Positive(90.0));
+  m.Get("heading_sigma_deg", &o->heading_sigma_deg, Range::Positive(180.0));
+  m.Get("velocity_sigma_mps", &o->velocity_sigma_mps, Range::Positive(1000.0));
+  m.Get("accel_bias_sigma_mps2", &o->accel_bias_sigma_mps2, Range::Positive(10.0));
+  m.Get("arw_deg_per_sqrt_h", &o->arw_deg_per_sqrt_h, Range::NonNegative(100.0));
+  m.Get("vrw_mps_per_sqrt_h", &o->vrw_mps_per_sqrt_h, Range::NonNegative(100.0));
+  m.Get("drift_rw_deg_per_h_per_sqrt_h", &o->drift_rw_deg_per_h_per_sqrt_h,
+        Range::NonNegative(1.0e4));
+  m.Get("accel_bias_rw_mps2_per_sqrt_h", &o->accel_bias_rw_mps2_per_sqrt_h,
+        Range::NonNegative(10.0));
+  m.Get("gnss_sigma_v_mps", &o->gnss_sigma_v_mps, Range::NonNegative(100.0));
+  m.CheckUnknown();
+}
+
+void LoadCompensationOptions(YamlMap& m, CompensationOptions* o) {
+  m.Get("k1_per_s", &o->k1_per_s, Range::Positive(10.0));
+  if (m.Has("k2_per_m")) {
+    double ignored = 0.0;
+    m.Get("k2_per_m", &ignored);  // marks the key as read, so it is reported once, here
+    m.Error("k2_per_m", "K2 = K1^2 / (2 g) is derived from k1_per_s (damping 0.707), not set");
+  }
+  std::string s = o->projection == DriftProjection::kHeadingOnly ? "heading_only" : "full";
+  if (m.GetEnum("projection", {"full", "heading_only"}, &s))
+    o->projection = s == "heading_only" ? DriftProjection::kHeadingOnly : DriftProjection::kFull;
+  m.Get("settle_s", &o->settle_s, Range::NonNegative(1.0e5));
+  m.Get("gnss_gap_s", &o->gnss_gap_s, Range::NonNegative(1.0e5));
+  s = o->open_loop == OpenLoopFeedback::kZero     ? "zero"
+      : o->open_loop == OpenLoopFeedback::kK1Zero ? "k1_zero"
+                                                  : "hold";
+  if (m.GetEnum("open_loop", {"hold", "zero", "k1_zero"}, &s)) {
+    o->open_loop = s == "zero"      ? OpenLoopFeedback::kZero
+                   : s == "k1_zero" ? OpenLoopFeedback::kK1Zero
+                                    : OpenLoopFeedback::kHold;
+  }
+  m.Get("hold_tau_s", &o->hold_tau_s, Range::Positive(1.0e6));
+  m.Get("batch_s", &o->batch_s, Range::Positive(1.0e5));
+  m.Get("history_rate_hz", &o->history_rate_hz, Range::Closed(1.0e-3, 1000.0));
+  s = o->history == CompensationHistory::kRaw ? "raw" : "running_mean";
+  if (m.GetEnum("history", {"running_mean", "raw"}, &s))
+    o->history = s == "raw" ? CompensationHistory::kRaw : CompensationHistory::kRunningMean;
+
+  YamlMap mm = m.Child("manoeuvre");
+  ManoeuvreOptions& d = o->manoeuvre;
+  mm.Get("enabled", &d.enabled);
+  mm.Get("turn_rate_on_deg_s", &d.turn_rate_on_deg_s, Range::Positive(1000.0));
+  mm.Get("turn_rate_off_deg_s", &d.turn_rate_off_deg_s, Range::Positive(1000.0));
+  mm.Get("horiz_accel_on_mps2", &d.horiz_accel_on_mps2, Range::Positive(1000.0));
+  mm.Get("horiz_accel_off_mps2", &d.horiz_accel_off_mps2, Range::Positive(1000.0));
+  mm.Get("filter_tau_s", &d.filter_tau_s, Range::NonNegative(1.0e4));
+  mm.CheckUnknown();
+  m.CheckUnknown();
+}
+
+void LoadSmootherOptions(YamlMap& m, SmootherOptions* o) {
+  std::string s = o->model == ErrorModelKind::kPaper ? "paper" : "full";
+  if (m.GetEnum("model", {"full", "paper"}, &s))
+    o->model = s == "paper" ? ErrorModelKind::kPaper : ErrorModelKind::kFull;
+  s = o->projection == DriftProjection::kHeadingOnly ? "heading_only" : "full";
+  if (m.GetEnum("projection", {"full", "heading_only"}, &s))
+    o->projection = s == "heading_only" ? DriftProjection::kHeadingOnly : DriftProjection::kFull;
+  m.Get("accel_bias_states", &o->accel_bias_states);
+  s = o->process_noise == SmootherProcessNoise::kZero ? "zero" : "from_imu";
+  if (m.GetEnum("process_noise", {"from_imu", "zero"}, &s))
+    o->process_noise = s == "zero" ? SmootherProcessNoise::kZero : SmootherProcessNoise::kFromImu;
+  m.Get("arw_deg_per_sqrt_h", &o->arw_deg_per_sqrt_h, Range::NonNegative(100.0));
+  m.Get("vrw_mps_per_sqrt_h", &o->vrw_mps_per_sqrt_h, Range::NonNegative(100.0));
+  m.Get("propagation_interval_s", &o->propagation_interval_s, Range::Positive(60.0));
+  m.Get("max_prediction_gap_s", &o->max_prediction_gap_s, Range::Positive(1.0e5));
+
+  m.Get("prior_velocity_sigma_mps", &o->prior_velocity_sigma_mps, Range::NonNegative(1000.0));
+  m.Get("prior_tilt_sigma_deg", &o->prior_tilt_sigma_deg, Range::NonNegative(90.0));
+  m.Get("prior_heading_sigma_deg", &o->prior_heading_sigma_deg, Range::NonNegative(180.0));
+  m.Get("prior_drift_sigma_deg_per_h", &o->prior_drift_sigma_deg_per_h,
+        Range::NonNegative(units::kMaxDriftDegPerH));
+  m.Get("prior_accel_bias_sigma_mps2", &o->prior_accel_bias_sigma_mps2, Range::NonNegative(10.0));
+
+  s = o->robust_loss == SmootherRobustLoss::kNone
+          ? "none"
+          : (o->robust_loss == SmootherRobustLoss::kCauchy ? "cauchy" : "huber");
+  if (m.GetEnum("robust_loss", {"huber", "cauchy", "none"}, &s)) {
+    o->robust_loss = s == "none"     ? SmootherRobustLoss::kNone
+                     : s == "cauchy" ? SmootherRobustLoss::kCauchy
+                                     : SmootherRobustLoss::kHuber;
+  }
+  m.Get("robust_loss_scale", &o->robust_loss_scale, Range::Positive(1.0e6));
+
+  m.Get("max_iterations", &o->max_iterations, Range::Closed(1, 1000));
+  m.Get("drift_tolerance_deg_per_h", &o->drift_tolerance_deg_per_h,
+        Range::Positive(units::kMaxDriftDegPerH));
+  m.Get("step_tolerance_sigma", &o->step_tolerance_sigma, Range::NonNegative(1.0e6));
+  m.Get("max_attitude_step_deg", &o->max_attitude_step_deg, Range::NonNegative(180.0));
+
+  s = o->covariance == SmootherCovariance::kElimination ? "elimination" : "ceres";
+  if (m.GetEnum("covariance", {"ceres", "elimination"}, &s))
+    o->covariance =
+        s == "elimination" ? SmootherCovariance::kElimination : SmootherCovariance::kCeres;
+
+  YamlMap sv = m.Child("solver");
+  sv.Get("max_num_iterations", &o->solver.max_num_iterations, Range::Closed(1, 1.0e5));
+  sv.Get("function_tolerance", &o->solver.function_tolerance, Range::NonNegative(1.0));
+  sv.Get("gradient_tolerance", &o->solver.gradient_tolerance, Range::NonNegative(1.0));
+  sv.Get("parameter_tolerance", &o->solver.parameter_tolerance, Range::NonNegative(1.0));
+  sv.Get("initial_trust_region_radius", &o->solver.initial_trust_region_radius,
+         Range::Positive(1.0e16));
+  sv.Get("num_threads", &o->solver.num_threads, Range::Closed(1, 256));
+
+  sv.CheckUnknown();
+  m.CheckUnknown();
+}
+
+namespace {
+
+/// (option key, the flight-model key it comes from, its value)
+struct Link {
+  const char* option;
+  const char* model_key;
+  double value;
+};
+
+void Record(const YamlMap& section, const std::string& name, const std::vector<Link>& links,
+            FlightModel* model) {
+  for (const Link& l : links) {
+    const std::string source = section.Has(l.option) ? name : model->SourceOf(l.model_key);
+    model->entries.push_back({name + "." + l.option, l.value, source.empty() ? "default" : source});
+  }
+}
+
+}  // namespace
+
+KalmanOptions KalmanOptionsFor(const FlightModel& m) {
+  KalmanOptions o;
+  o.arw_deg_per_sqrt_h = m.arw_deg_per_sqrt_h;
+  o.vrw_mps_per_sqrt_h = m.vrw_mps_per_sqrt_h;
+  o.drift_sigma_deg_per_h = m.drift_sigma_deg_per_h;
+  o.accel_bias_sigma_mps2 = m.accel_bias_sigma_mps2;
+  o.attitude_sigma_deg = m.attitude_sigma_deg;
+  o.heading_sigma_deg = m.heading_sigma_deg;
+  o.velocity_sigma_mps = m.velocity_sigma_mps;
+  return o;
+}
+
+SmootherOptions SmootherOptionsFor(const FlightModel& m) {
+  SmootherOptions o;
+  o.arw_deg_per_sqrt_h = m.arw_deg_per_sqrt_h;
+  o.vrw_mps_per_sqrt_h = m.vrw_mps_per_sqrt_h;
+  o.prior_drift_sigma_deg_per_h = m.drift_sigma_deg_per_h;
+  o.prior_accel_bias_sigma_mps2 = m.accel_bias_sigma_mps2;
+  o.prior_tilt_sigma_deg = m.attitude_sigma_deg;
+  o.prior_heading_sigma_deg = m.heading_sigma_deg;
+  o.prior_velocity_sigma_mps = m.velocity_sigma_mps;
+  return o;
+}
+
+void RecordMethodSources(const YamlMap& section, const KalmanOptions& o, FlightModel* model) {
+  Record(section, "kalman",
+         {{"arw_deg_per_sqrt_h", "imu.arw_deg_per_sqrt_h", o.arw_deg_per_sqrt_h},
+          {"vrw_mps_per_sqrt_h", "imu.vrw_mps_per_sqrt_h", o.vrw_mps_per_sqrt_h},
+          {"drift_sigma_deg_per_h", "imu.drift_sigma_deg_per_h", o.drift_sigma_deg_per_h},
+          {"accel_bias_sigma_mps2", "imu.accel_bias_sigma_mps2", o.accel_bias_sigma_mps2},
+          {"attitude_sigma_deg", "initial.attitude_sigma_deg", o.attitude_sigma_deg},
+          {"heading_sigma_deg", "initial.heading_sigma_deg", o.heading_sigma_deg},
+          {"velocity_sigma_mps", "initial.velocity_sigma_mps", o.velocity_sigma_mps}},
+         model);
+}
+
+void RecordMethodSources(const YamlMap& section, const SmootherOptions& o, FlightModel* model) {
+  Record(
+      section, "smoother",
+      {{"arw_deg_per_sqrt_h", "imu.arw_deg_per_sqrt_h", o.arw_deg_per_sqrt_h},
+       {"vrw_mps_per_sqrt_h", "imu.vrw_mps_per_sqrt_h", o.vrw_mps_per_sqrt_h},
+       {"prior_drift_sigma_deg_per_h", "imu.drift_sigma_deg_per_h", o.prior_drift_sigma_deg_per_h},
+       {"prior_accel_bias_sigma_mps2", "imu.accel_bias_sigma_mps2", o.prior_accel_bias_sigma_mps2},
+       {"prior_tilt_sigma_deg", "initial.attitude_sigma_deg", o.prior_tilt_sigma_deg},
+       {"prior_heading_sigma_deg", "initial.heading_sigma_deg", o.prior_heading_sigma_deg},
+       {"prior_velocity_sigma_mps", "initial.velocity_sigma_mps", o.prior_velocity_sigma_mps}},
+      model);
+}
+
+}  // namespace driftlab::io
