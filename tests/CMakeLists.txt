@@ -32,3 +32,14 @@ if(TARGET driftlab_solvers AND DRIFTLAB_SOLVER_TEST_SOURCES)
   add_dependencies(driftlab_solver_tests driftlab)
   gtest_discover_tests(driftlab_solver_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
+
+# The layering check (tools/check_layering.py): the tree has no forbidden include, and the
+# checker itself finds one of each kind in a tree made to have them.
+find_program(DRIFTLAB_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DRIFTLAB_PYTHON3)
+  find_program(DRIFTLAB_PYTHON3 NAMES python3)
+endif()
+add_test(NAME Layering.SourceTreeHasNoForbiddenInclude
+         COMMAND ${DRIFTLAB_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/check_layering.py ${CMAKE_SOURCE_DIR})
+add_test(NAME Layering.CheckerFindsEachKindOfForbiddenInclude
+         COMMAND ${DRIFTLAB_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/check_layering.py --self-test)
