@@ -217,9 +217,21 @@ void OpenResultFolder(const std::string& final_path_in, const std::string& kind,
   const std::string final_path = StripTrailingSlashes(final_path_in);
   std::error_code ec;
   if (IsResultFolder(final_path, kind)) return;
-  fs::create_directories(final_path, ec);
-  if (ec) throw InputError(what, "cannot create '" + final_path + "': " + ec.message());
-  WriteMarker(final_path, kind);
+  // Many processes (the tasks of a job array) may open the folder at the same moment: it appears
+  // with its marker in one rename, so no process ever sees it without one.
+  const fs::path parent = fs::absolute(final_path, ec).parent_path();
+  fs::create_directories(parent, ec);
+  if (ec) throw InputError(what, "cannot create '" + parent.string() + "': " + ec.message());
+  const std::string temp = final_path + ".tmp-" + HostName() + "-" + std::to_string(::getpid());
+  fs::remove_all(temp, ec);
+  fs::create_directory(temp, ec);
+  if (ec) throw InputError(what, "cannot create '" + temp + "': " + ec.message());
+  WriteMarker(temp, kind);
+  fs::rename(temp, final_path, ec);  // replaces an empty folder; fails on a non-empty one
+  if (ec) fs::remove_all(temp, ec);
+  if (!IsResultFolder(final_path, kind)) CheckOutputTarget(final_path, kind, inputs, what);
+  if (!IsResultFolder(final_path, kind))
+    throw InputError(what, "cannot create '" + final_path + "' as a driftlab " + kind + " folder");
 }
 
 int RemoveStaleTempFolders(const std::string& final_path_in) {
