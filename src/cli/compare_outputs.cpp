@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "batch_folder.h"
 #include "driftlab/core/units.h"
 #include "driftlab/harness/compare.h"
 #include "driftlab/io/drift_io.h"
@@ -97,7 +98,7 @@ std::string ResultsCsvHeader() {
 }
 
 std::string ResultsCsvRow(const ResultRow& r) {
-  std::string s = r.flight + "," + r.method;
+  std::string s = CsvField(r.flight) + "," + CsvField(r.method);
   for (const Vec3* v : {&r.drift_deg_per_h, &r.sigma_deg_per_h, &r.error_deg_per_h})
     for (int i = 0; i < 3; ++i) s += "," + Num((*v)(i));
   for (double x : {r.rms_e_before_mps, r.rms_n_before_mps, r.rms_e_after_mps, r.rms_n_after_mps,
