@@ -1,7 +1,10 @@
-// driftlab batch MANIFEST.yaml --out DIR --jobs N: many flights in parallel, one compare folder
-// each and one row per flight and method in results.csv (the smoother's rows are the labels of
-// a generated test set).
+// driftlab batch MANIFEST.yaml --out DIR [--jobs N] [--shard K/N] [--resume]: many flights in
+// parallel, one compare folder each, committed flight by flight (batch_folder.h), and without
+// --shard one row per flight and method in DIR/results.csv (the smoother's rows are the labels
+// of a generated test set). driftlab merge DIR --manifest MANIFEST.yaml: results.csv from the
+// folders the shards wrote.
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -9,42 +12,22 @@
 #include <thread>
 #include <vector>
 
+#include "batch_folder.h"
 #include "commands.h"
 #include "compare_outputs.h"
 #include "driftlab/io/flight_loader.h"
 #include "driftlab/io/input_error.h"
 #include "driftlab/io/output_dir.h"
-#include "driftlab/io/strict_yaml.h"
-#include "driftlab/io/text_writer.h"
 
 namespace driftlab::cli {
 namespace {
 
-struct Manifest {
-  std::vector<std::string> flights;  // resolved paths
-  std::vector<std::string> methods;  // empty: each flight's own compare.methods
-};
+constexpr int kMaxJobs = 64;
 
-Manifest LoadManifest(const std::string& path) {
-  const YAML::Node root = io::LoadYamlFile(path);
-  auto errors = std::make_shared<io::YamlErrors>(path);
-  io::YamlMap top(root, "", errors);
-  Manifest m;
-  std::vector<std::string> files;
-  top.Require("flights", &files);
-  top.Get("methods", &m.methods);
-  top.CheckUnknown();
-  if (files.empty() && top.Has("flights"))
-    top.Error("flights", "expected at least one flight file");
-  namespace fs = std::filesystem;
-  for (const std::string& f : files) {
-    fs::path p(f);
-    if (!p.is_absolute()) p = fs::path(path).parent_path() / p;
-    if (!fs::exists(p)) top.Error("flights", "file '" + p.string() + "' does not exist");
-    m.flights.push_back(p.lexically_normal().string());
-  }
-  errors->ThrowIfAny();
-  return m;
+Flight LoadManifestFlight(const Manifest& m, const ManifestFlight& mf) {
+  Flight f = io::LoadFlight(mf.path);
+  if (!m.methods.empty()) f.compare.methods = m.methods;
+  return f;
 }
 
 }  // namespace
@@ -52,9 +35,9 @@ Manifest LoadManifest(const std::string& path) {
 void AddBatchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("batch", "Compare many flights in parallel; one results.csv");
   struct Args {
-    std::string manifest, out;
+    std::string manifest, out, shard;
     int jobs = 1;
-    bool no_figures = false;
+    bool no_figures = false, resume = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("MANIFEST", args->manifest,
@@ -62,65 +45,168 @@ void AddBatchCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "output folder")->required();
-  cmd->add_option("--jobs", args->jobs, "flights processed in parallel")->check(CLI::Range(1, 64));
+  cmd->add_option("--jobs", args->jobs, "flights processed in parallel (1 to 64)");
+  cmd->add_option("--shard", args->shard,
+                  "K/N: only the flights i with i mod N == K (0-based manifest order); "
+                  "`driftlab merge` writes results.csv once every shard is done");
+  cmd->add_flag("--resume", args->resume,
+                "skip the flights whose folder in --out is complete (same flight file and "
+                "methods) and run the rest");
   cmd->add_flag("--no-figures", args->no_figures, "skip the PNG figures and report.html");
   cmd->callback([args]() {
+    if (args->jobs < 1 || args->jobs > kMaxJobs)
+      throw InputError("--jobs", "expected a whole number of flights in parallel from 1 to " +
+                                     std::to_string(kMaxJobs) + ", got " +
+                                     std::to_string(args->jobs));
+    const bool sharded = !args->shard.empty();
+    const Shard shard = sharded ? ParseShard(args->shard) : Shard{};
+    const std::string tag =
+        sharded ? "batch [shard " + std::to_string(shard.k) + "/" + std::to_string(shard.n) + "]"
+                : "batch";
     const Manifest manifest = LoadManifest(args->manifest);
-    // Load every flight first: bad input stops the batch before any work.
-    std::vector<Flight> flights;
-    for (const std::string& f : manifest.flights) {
-      flights.push_back(io::LoadFlight(f));
-      if (!manifest.methods.empty()) flights.back().compare.methods = manifest.methods;
-    }
-    for (size_t i = 0; i < flights.size(); ++i)
-      for (size_t k = 0; k < i; ++k)
-        if (flights[i].name == flights[k].name)
-          throw InputError(args->manifest, "two flights are named '" + flights[i].name +
-                                               "': their folders would collide");
+    while (args->out.size() > 1 && args->out.back() == '/') args->out.pop_back();
+    const std::string& out = args->out;
 
+    // Which flights of this shard still need a run.
+    std::vector<size_t> todo;
+    size_t selected = 0, skipped = 0;
+    const bool have_dir = io::IsResultFolder(out, "batch");
+    for (size_t i = 0; i < manifest.flights.size(); ++i) {
+      if (!shard.Has(i)) continue;
+      ++selected;
+      if (args->resume && have_dir) {
+        const FlightStatus st = InspectFlightFolder(out, manifest.flights[i]);
+        if (st.state == FlightState::kComplete) {
+          ++skipped;
+          continue;
+        }
+        if (st.state == FlightState::kStale)
+          std::fprintf(stderr, "%s: %s: redone, its folder is stale: %s\n", tag.c_str(),
+                       manifest.flights[i].name.c_str(), st.detail.c_str());
+      }
+      todo.push_back(i);
+    }
+
+    // Bad input anywhere stops the batch before any work: load every flight to run once (and
+    // drop its data: each worker loads its flight again, so memory stays at --jobs flights).
     std::vector<std::string> inputs = {args->manifest};
-    for (const Flight& f : flights)
+    for (const ManifestFlight& f : manifest.flights) inputs.push_back(f.path);
+    std::vector<std::vector<std::string>> flight_inputs(manifest.flights.size());
+    for (size_t i : todo) {
+      const Flight f = LoadManifestFlight(manifest, manifest.flights[i]);
+      flight_inputs[i] = f.input_files;
       inputs.insert(inputs.end(), f.input_files.begin(), f.input_files.end());
-    io::OutputDir dir(args->out, "batch", inputs);
-    std::vector<CompareOutputs> outputs(flights.size());
-    std::vector<std::string> failures(flights.size());
+    }
+    io::CheckOutputTarget(out, "batch", inputs);
+    if (have_dir) {
+      const Strays strays = FindStrays(out, manifest);
+      if (!strays.empty()) {
+        std::string what;
+        for (const auto& s : strays.duplicated) what += "\n  duplicated: " + s;
+        for (const auto& s : strays.extra) what += "\n  extra: " + s;
+        throw InputError("--out", "'" + out + "' holds flights that are not those of " +
+                                      args->manifest +
+                                      " (give a new folder, or remove them):" + what);
+      }
+    }
+    for (size_t i : todo)
+      io::CheckOutputTarget(out + "/" + manifest.flights[i].name, "compare", flight_inputs[i],
+                            "--out");
+    io::OpenResultFolder(out, "batch", inputs);
+    // A results.csv from before no longer describes the folders once one of them is redone.
+    std::error_code ec;
+    if (!todo.empty() && std::filesystem::remove(out + "/results.csv", ec))
+      std::fprintf(stderr, "%s: removed the previous %s/results.csv (%s rewrites it)\n",
+                   tag.c_str(), out.c_str(), sharded ? "merge" : "this batch");
+    std::fprintf(stderr,
+                 "%s: %zu of %zu flights in this run: %zu already complete (skipped), %zu "
+                 "to run\n",
+                 tag.c_str(), selected, manifest.flights.size(), skipped, todo.size());
+
+    std::vector<std::string> failures(manifest.flights.size());
     std::atomic<size_t> next{0};
     std::atomic<int> done{0};
     std::mutex log_mutex;
     auto worker = [&]() {
-      for (size_t i = next++; i < flights.size(); i = next++) {
-        const Flight& f = flights[i];
+      for (size_t t = next++; t < todo.size(); t = next++) {
+        const size_t i = todo[t];
+        const ManifestFlight& mf = manifest.flights[i];
+        const auto t0 = std::chrono::steady_clock::now();
         try {
-          const std::string sub = dir.File(f.name);
-          std::filesystem::create_directory(sub);
-          outputs[i] = RunAndWriteComparison(f, sub, !args->no_figures, /*progress=*/false);
+          const Flight f = LoadManifestFlight(manifest, mf);
+          io::OutputDir dir(out + "/" + mf.name, "compare", f.input_files);
+          const CompareOutputs o =
+              RunAndWriteComparison(f, dir.temp_path(), !args->no_figures, /*progress=*/false);
+          WriteFlightRecord(dir.temp_path(), mf, o.rows);
+          dir.Commit();
         } catch (const std::exception& e) {
           failures[i] = e.what();
+          if (failures[i].empty()) failures[i] = "unknown error";
         }
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::lock_guard<std::mutex> lock(log_mutex);
-        std::fprintf(stderr, "batch: [%d/%zu] %s %s\n", ++done, flights.size(), f.name.c_str(),
-                     failures[i].empty() ? "done" : ("FAILED: " + failures[i]).c_str());
+        std::fprintf(stderr, "%s: [%d/%zu] %s %s (%.1f s)\n", tag.c_str(), ++done, todo.size(),
+                     mf.name.c_str(),
+                     failures[i].empty() ? "done" : ("FAILED: " + failures[i]).c_str(), s);
       }
     };
     std::vector<std::thread> pool;
-    const int n = std::min<int>(args->jobs, static_cast<int>(flights.size()));
+    const int n = std::min<int>(args->jobs, static_cast<int>(todo.size()));
     for (int t = 0; t < n; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
 
     std::string failed;
-    for (size_t i = 0; i < flights.size(); ++i)
-      if (!failures[i].empty()) failed += "\n  " + flights[i].name + ": " + failures[i];
-    if (!failed.empty())
-      throw std::runtime_error("batch: flights failed, nothing written:" + failed);
+    int n_failed = 0;
+    for (size_t i = 0; i < manifest.flights.size(); ++i)
+      if (!failures[i].empty()) {
+        failed += "\n  " + manifest.flights[i].name + ": " + failures[i];
+        ++n_failed;
+      }
+    if (n_failed > 0) {
+      throw std::runtime_error(
+          tag + ": " + std::to_string(n_failed) + " of " + std::to_string(todo.size()) +
+          " flights failed (their folders were not written; the " +
+          std::to_string(todo.size() - n_failed) + " finished ones are in " + out +
+          "; rerun with --resume to redo only the failed ones; no results.csv written):" + failed);
+    }
+    if (sharded) {
+      std::printf(
+          "%s: %zu flights run, %zu already complete, folders in %s/ (merge with "
+          "`driftlab merge %s --manifest %s` once every shard is done)\n",
+          tag.c_str(), todo.size(), skipped, out.c_str(), out.c_str(), args->manifest.c_str());
+      return;
+    }
+    const size_t rows = MergeResults(out, manifest);
+    std::printf(
+        "batch: %zu flights (%zu run, %zu already complete), %zu rows in %s/results.csv "
+        "(one folder per flight)\n",
+        manifest.flights.size(), todo.size(), skipped, rows, out.c_str());
+  });
+}
 
-    io::TextWriter w(dir.File("results.csv"));
-    w.Line(ResultsCsvHeader());
-    for (const CompareOutputs& o : outputs)
-      for (const ResultRow& r : o.rows) w.Line(ResultsCsvRow(r));
-    w.Close();
-    dir.Commit();
-    std::printf("batch: %zu flights, results in %s/results.csv (one folder per flight)\n",
-                flights.size(), args->out.c_str());
+void AddMergeCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "merge",
+      "Write DIR/results.csv from the flight folders of batch shards (checks that each "
+      "flight of the manifest is there exactly once)");
+  struct Args {
+    std::string dir, manifest;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("DIR", args->dir, "the batch folder (--out of every shard)")->required();
+  cmd->add_option("--manifest", args->manifest, "the manifest the shards ran")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->callback([args]() {
+    while (args->dir.size() > 1 && args->dir.back() == '/') args->dir.pop_back();
+    const Manifest manifest = LoadManifest(args->manifest);
+    if (!io::IsResultFolder(args->dir, "batch"))
+      throw InputError(args->dir, "not a driftlab batch folder (it has no " +
+                                      std::string(io::kResultMarker) + " of kind batch)");
+    const size_t rows = MergeResults(args->dir, manifest);
+    std::printf("merge: %zu flights, %zu rows in %s/results.csv\n", manifest.flights.size(), rows,
+                args->dir.c_str());
   });
 }
 

@@ -11,6 +11,7 @@ void AddInsCommand(CLI::App& app);
 void AddEstimateCommand(CLI::App& app);
 void AddCompareCommand(CLI::App& app);
 void AddBatchCommand(CLI::App& app);
+void AddMergeCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddRefineCommand(CLI::App& app);
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   driftlab::cli::AddEstimateCommand(app);
   driftlab::cli::AddCompareCommand(app);
   driftlab::cli::AddBatchCommand(app);
+  driftlab::cli::AddMergeCommand(app);
   driftlab::cli::AddBenchCommand(app);
   driftlab::cli::AddRefineCommand(app);
   try {
