@@ -3,7 +3,7 @@ include(GoogleTest)
 file(GLOB_RECURSE DRIFTLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/ins/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/estimators/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(driftlab_tests ${DRIFTLAB_TEST_SOURCES})
 target_include_directories(driftlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
