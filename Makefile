@@ -9,9 +9,9 @@ DEMO_OUT ?= out/demo
 
 FUZZ_SECONDS ?= 60
 # The sanitizer run skips the slow end-to-end and Monte Carlo tests (they run in `make test`).
-SANITIZE_FILTER ?= -CompareCli.*:*MonteCarlo*:*Nees*:*Seeds*
+SANITIZE_FILTER ?= -CompareCli.*:BatchCli.Shards*:BatchCli.Resume*:*MonteCarlo*:*Nees*:*Seeds*
 
-.PHONY: all deps test-deps configure build test test-sanitize fuzz demo bench clean
+.PHONY: all deps test-deps configure build test test-slurm test-sanitize fuzz demo bench clean
 
 all: build
 
@@ -30,6 +30,11 @@ build: configure
 
 test: test-deps build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+# batch shards on a real single-node Slurm cluster started on this machine (root; installs
+# slurm-wlm and munge if missing): array, cancel, resubmit with --resume, merge, compare.
+test-slurm: build
+	@tools/slurm/ci_slurm_test.sh $(BUILD)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer on the fast tests.
 test-sanitize: test-deps
