@@ -18,57 +18,16 @@ t0=$(date +%s)
 say() { echo "ci_slurm: [$(($(date +%s) - t0)) s] $*" >&2; }
 fail() { say "FAILED: $*"; exit 1; }
 
-# --- packages (only the missing ones, as tools/install_deps.sh) ---
-missing=()
-for p in slurm-wlm munge; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [[ ${#missing[@]} -gt 0 ]]; then
-  say "installing ${missing[*]}"
-  SUDO=""
-  [[ $(id -u) -eq 0 ]] || SUDO=sudo
-  export DEBIAN_FRONTEND=noninteractive
-  $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
-[[ $(id -u) -eq 0 ]] || fail "the daemons run as root here (CI runs as root)"
+source tools/slurm/local_cluster.sh
+cluster_install
 
 # --- a fresh cluster under $work ---
 work=$(mktemp -d /tmp/driftlab-slurm.XXXXXX)
-pids=()
 cleanup() {
   local rc=$?
   trap - EXIT INT TERM
-  if [[ -n ${SLURM_CONF:-} && -f ${SLURM_CONF} ]]; then
-    # Jobs first (their slurmstepd would outlive slurmd), then the daemons, newest first.
-    local jobs
-    jobs=$(squeue -h -o %A 2>/dev/null | sort -u || true)
-    if [[ -n $jobs ]]; then
-      # shellcheck disable=SC2086
-      scancel $jobs 2>/dev/null || true
-      for _ in $(seq 1 30); do
-        [[ -z $(squeue -h 2>/dev/null) ]] && break
-        sleep 0.5
-      done
-    fi
-  fi
-  local i
-  for ((i = ${#pids[@]} - 1; i >= 0; i--)); do kill "${pids[i]}" 2>/dev/null || true; done
-  for _ in $(seq 1 20); do
-    local alive=0
-    for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
-    [[ $alive -eq 0 ]] && break
-    sleep 0.5
-  done
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  if [[ $rc -ne 0 ]]; then
-    for f in "$work"/log/*; do
-      [[ -f $f ]] || continue
-      echo "----- $f (last 30 lines)" >&2
-      tail -n 30 "$f" >&2
-    done
-  fi
+  cluster_stop
+  [[ $rc -eq 0 ]] || cluster_dump_logs
   if [[ ${KEEP:-0} == 1 ]]; then say "kept $work"; else rm -rf "$work"; fi
   say "cluster stopped; $([[ $rc -eq 0 ]] && echo passed || echo "failed (exit $rc)")"
   exit "$rc"
@@ -76,65 +35,8 @@ cleanup() {
 trap cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
-
-mkdir -p "$work"/{munge-key,munge,ctld,spool,log,flights}
-chmod 700 "$work/munge-key"
-chmod 755 "$work" "$work/munge"
-mungekey -c -k "$work/munge-key/munge.key" 2>/dev/null ||
-  dd if=/dev/urandom of="$work/munge-key/munge.key" bs=1024 count=1 status=none
-chmod 400 "$work/munge-key/munge.key"
-socket=$work/munge/munge.socket
-munged -F --force --key-file="$work/munge-key/munge.key" --socket="$socket" \
-  --pid-file="$work/munge/munged.pid" --log-file="$work/log/munged.log" \
-  --seed-file="$work/munge/munged.seed" 2>>"$work/log/munged.log" &
-pids+=($!)
-for _ in $(seq 1 50); do [[ -S $socket ]] && break; sleep 0.1; done
-[[ -S $socket ]] || fail "munged did not start"
-
-ports_base=$((20000 + $$ % 20000))  # two runs at once do not share ports
-cat >"$work/slurm.conf" <<EOF
-ClusterName=driftlabci
-SlurmctldHost=localhost(127.0.0.1)
-SlurmUser=root
-SlurmdUser=root
-AuthType=auth/munge
-CredType=cred/munge
-AuthInfo=socket=$socket
-SlurmctldPort=$ports_base
-SlurmdPort=$((ports_base + 1))
-StateSaveLocation=$work/ctld
-SlurmdSpoolDir=$work/spool
-SlurmctldPidFile=$work/slurmctld.pid
-SlurmdPidFile=$work/slurmd.pid
-SlurmctldLogFile=$work/log/slurmctld.log
-SlurmdLogFile=$work/log/slurmd.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-SchedulerType=sched/backfill
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
-JobCompType=jobcomp/none
-MpiDefault=none
-ReturnToService=2
-KillWait=10
-NodeName=localhost NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
-PartitionName=ci Nodes=localhost Default=YES MaxTime=INFINITE State=UP
-EOF
-export SLURM_CONF=$work/slurm.conf
-slurmctld -D -i >>"$work/log/slurmctld.out" 2>&1 &
-pids+=($!)
-slurmd -D -N localhost >>"$work/log/slurmd.out" 2>&1 &
-pids+=($!)
-state=""
-for _ in $(seq 1 120); do
-  state=$(sinfo -h -n localhost -o %T 2>/dev/null || true)
-  [[ $state == idle ]] && break
-  sleep 0.5
-done
-[[ $state == idle ]] || fail "the node did not become idle (state '$state')"
-say "cluster up: localhost idle, 2 CPUs"
+cluster_start "$work" || fail "the cluster did not start"
+mkdir -p "$work/flights"
 
 # --- the flights: 6 generated short flights (15 minutes, 100 Hz IMU, every method: about 1 s
 # each, long enough to cancel a task while its second flight runs) ---
@@ -161,13 +63,7 @@ done
 echo "methods: [kalman, kalman_rts, compensation, smoother]" >>"$work/manifest.yaml"
 say "$n_flights flights generated"
 
-wait_job() {  # wait until job $1 has left the queue
-  for _ in $(seq 1 600); do
-    [[ -z $(squeue -h -j "$1" 2>/dev/null) ]] && return 0
-    sleep 0.5
-  done
-  fail "job $1 still queued after 300 s"
-}
+wait_job() { cluster_wait_job "$1" 300 || fail "job $1 did not finish"; }
 
 # --- the array; cancel task 1 once one of its two flights is complete ---
 out=$work/out
