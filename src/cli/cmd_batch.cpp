@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -23,6 +24,15 @@ namespace driftlab::cli {
 namespace {
 
 constexpr int kMaxJobs = 64;
+/// Flights loaded by the up-front check are kept for their worker up to this many bytes of data
+/// (about 40 flight-hours at 100 Hz); the others are loaded again by their worker, so a long
+/// manifest needs memory for --jobs flights only.
+constexpr size_t kKeepLoadedBytes = size_t{1} << 30;
+
+size_t DataBytes(const Flight& f) {
+  return f.imu.size() * sizeof(ImuSample) + f.gnss.size() * sizeof(GnssSample) +
+         f.truth.size() * sizeof(NavState);
+}
 
 Flight LoadManifestFlight(const Manifest& m, const ManifestFlight& mf) {
   Flight f = io::LoadFlight(mf.path);
@@ -87,15 +97,21 @@ void AddBatchCommand(CLI::App& app) {
       todo.push_back(i);
     }
 
-    // Bad input anywhere stops the batch before any work: load every flight to run once (and
-    // drop its data: each worker loads its flight again, so memory stays at --jobs flights).
+    // Bad input anywhere stops the batch before any work: load every flight to run (keeping the
+    // first ones for their worker, up to kKeepLoadedBytes).
     std::vector<std::string> inputs = {args->manifest};
     for (const ManifestFlight& f : manifest.flights) inputs.push_back(f.path);
     std::vector<std::vector<std::string>> flight_inputs(manifest.flights.size());
+    std::vector<std::unique_ptr<Flight>> loaded(manifest.flights.size());
+    size_t kept_bytes = 0;
     for (size_t i : todo) {
-      const Flight f = LoadManifestFlight(manifest, manifest.flights[i]);
-      flight_inputs[i] = f.input_files;
-      inputs.insert(inputs.end(), f.input_files.begin(), f.input_files.end());
+      auto f = std::make_unique<Flight>(LoadManifestFlight(manifest, manifest.flights[i]));
+      flight_inputs[i] = f->input_files;
+      inputs.insert(inputs.end(), f->input_files.begin(), f->input_files.end());
+      if (kept_bytes + DataBytes(*f) <= kKeepLoadedBytes) {
+        kept_bytes += DataBytes(*f);
+        loaded[i] = std::move(f);
+      }
     }
     io::CheckOutputTarget(out, "batch", inputs);
     if (have_dir) {
@@ -133,10 +149,12 @@ void AddBatchCommand(CLI::App& app) {
         const ManifestFlight& mf = manifest.flights[i];
         const auto t0 = std::chrono::steady_clock::now();
         try {
-          const Flight f = LoadManifestFlight(manifest, mf);
-          io::OutputDir dir(out + "/" + mf.name, "compare", f.input_files);
+          std::unique_ptr<Flight> f = std::move(loaded[i]);
+          if (!f) f = std::make_unique<Flight>(LoadManifestFlight(manifest, mf));
+          io::OutputDir dir(out + "/" + mf.name, "compare", f->input_files);
           const CompareOutputs o =
-              RunAndWriteComparison(f, dir.temp_path(), !args->no_figures, /*progress=*/false);
+              RunAndWriteComparison(*f, dir.temp_path(), !args->no_figures, /*progress=*/false);
+          f.reset();  // its memory is free for the next flight
           WriteFlightRecord(dir.temp_path(), mf, o.rows);
           dir.Commit();
         } catch (const std::exception& e) {
