@@ -97,6 +97,18 @@ void AddBatchCommand(CLI::App& app) {
       todo.push_back(i);
     }
 
+    // A folder of another manifest is refused before anything is loaded.
+    if (have_dir) {
+      const Strays strays = FindStrays(out, manifest);
+      if (!strays.empty()) {
+        std::string what;
+        for (const auto& s : strays.duplicated) what += "\n  duplicated: " + s;
+        for (const auto& s : strays.extra) what += "\n  extra: " + s;
+        throw InputError("--out", "'" + out + "' holds flights that are not those of " +
+                                      args->manifest +
+                                      " (give a new folder, or remove them):" + what);
+      }
+    }
     // Bad input anywhere stops the batch before any work: load every flight to run (keeping the
     // first ones for their worker, up to kKeepLoadedBytes).
     std::vector<std::string> inputs = {args->manifest};
@@ -114,17 +126,6 @@ void AddBatchCommand(CLI::App& app) {
       }
     }
     io::CheckOutputTarget(out, "batch", inputs);
-    if (have_dir) {
-      const Strays strays = FindStrays(out, manifest);
-      if (!strays.empty()) {
-        std::string what;
-        for (const auto& s : strays.duplicated) what += "\n  duplicated: " + s;
-        for (const auto& s : strays.extra) what += "\n  extra: " + s;
-        throw InputError("--out", "'" + out + "' holds flights that are not those of " +
-                                      args->manifest +
-                                      " (give a new folder, or remove them):" + what);
-      }
-    }
     for (size_t i : todo)
       io::CheckOutputTarget(out + "/" + manifest.flights[i].name, "compare", flight_inputs[i],
                             "--out");
