@@ -225,13 +225,19 @@ void OpenResultFolder(const std::string& final_path_in, const std::string& kind,
   const fs::path parent = fs::absolute(final_path, ec).parent_path();
   fs::create_directories(parent, ec);
   if (ec) throw InputError(what, "cannot create '" + parent.string() + "': " + ec.message());
+  RemoveStaleTempFolders(final_path);
   const std::string temp = final_path + ".tmp-" + HostName() + "-" + std::to_string(::getpid());
+  Register(temp, "");  // from before it exists: a signal at any point removes it
   fs::remove_all(temp, ec);
   fs::create_directory(temp, ec);
-  if (ec) throw InputError(what, "cannot create '" + temp + "': " + ec.message());
+  if (ec) {
+    Unregister(temp);
+    throw InputError(what, "cannot create '" + temp + "': " + ec.message());
+  }
   WriteMarker(temp, kind);
   fs::rename(temp, final_path, ec);  // replaces an empty folder; fails on a non-empty one
   if (ec) fs::remove_all(temp, ec);
+  Unregister(temp);
   if (!IsResultFolder(final_path, kind)) CheckOutputTarget(final_path, kind, inputs, what);
   if (!IsResultFolder(final_path, kind))
     throw InputError(what, "cannot create '" + final_path + "' as a driftlab " + kind + " folder");

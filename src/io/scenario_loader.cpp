@@ -56,6 +56,7 @@ sim::Scenario LoadScenario(const std::string& path) {
   gnss.Get("latency_s", &s.gnss.latency_s, Range::Symmetric(10.0));
   gnss.Get("outlier_fraction", &s.gnss.outlier_fraction, Range::Closed(0.0, 0.5));
   gnss.Get("outlier_mps", &s.gnss.outlier_mps, Range::NonNegative(1000.0));
+  gnss.Get("lever_arm_b_m", &s.gnss.lever_arm_b_m, Range::Symmetric(100.0));
   for (YamlMap& o : gnss.ChildList("outages")) {
     Outage out;
     o.Require("start_s", &out.start_s, Range::Closed(0.0, kMaxDurationS));

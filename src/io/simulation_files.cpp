@@ -41,8 +41,14 @@ void WriteSimulation(const sim::SimOutput& sim, const std::string& dir) {
     noise += buf;
   }
   w.Printf("imu: {file: imu.csv, format: increments, axes: rfu%s}", noise.c_str());
-  w.Printf("gnss: {file: gnss.csv, latency_s: %.6f, sigma_v_mps: %.6f}", sim.gnss_latency_s,
-           sim.gnss_sigma_v_mps);
+  std::string arm;
+  if (!sim.lever_arm_b_m.isZero()) {
+    std::snprintf(buf, sizeof buf, ", lever_arm_b_m: [%.9g, %.9g, %.9g]", sim.lever_arm_b_m.x(),
+                  sim.lever_arm_b_m.y(), sim.lever_arm_b_m.z());
+    arm = buf;
+  }
+  w.Printf("gnss: {file: gnss.csv, latency_s: %.6f, sigma_v_mps: %.6f%s}", sim.gnss_latency_s,
+           sim.gnss_sigma_v_mps, arm.c_str());
   w.Printf("truth: {file: truth.csv, drift_deg_per_h: [%.9g, %.9g, %.9g]}", d.x(), d.y(), d.z());
   w.Printf("initial: {t_s: %.9f, lat_deg: %.12f, lon_deg: %.12f, h_m: %.6f,", NsToSeconds(s0.t_ns),
            units::RadToDeg(s0.lat_rad), units::RadToDeg(s0.lon_rad), s0.h_m);

@@ -32,6 +32,7 @@ SimOutput Simulate(const Scenario& sc, const SimulateOptions& opt) {
   out.initial = traj.truth.front().nav;
   out.gnss_latency_s = sc.gnss.latency_s;
   out.gnss_sigma_v_mps = sc.gnss.sigma_v_mps;
+  out.lever_arm_b_m = sc.gnss.lever_arm_b_m;
   if (!opt.perfect_sensors) {
     out.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;
     out.vrw_mps_per_sqrt_h = sc.imu.vrw_mps_per_sqrt_h;
@@ -85,12 +86,20 @@ SimOutput Simulate(const Scenario& sc, const SimulateOptions& opt) {
     g.t_ns = tr.t_ns;
     g.t_log_ns = tr.t_ns + SecondsToNs(sc.gnss.latency_s);
     g.v_n = tr.v_n + sc.gnss.sigma_v_mps * nv;
+    if (!sc.gnss.lever_arm_b_m.isZero()) {
+      // The antenna's velocity and height: v + C_n_b (w_nb_b x l), h + (C_n_b l)_U.
+      const Mat3 C_n_b = tr.C_n_b();
+      const Vec3 w_in_n =
+          earth::EarthRateN(tr.lat_rad) + earth::TransportRateN(tr.v_n, tr.lat_rad, tr.h_m);
+      const Vec3 w_nb_b = traj.truth[i].w_ib_b - C_n_b.transpose() * w_in_n;
+      g.v_n += C_n_b * w_nb_b.cross(sc.gnss.lever_arm_b_m);
+    }
     if (outlier) g.v_n += sc.gnss.outlier_mps * Vec3(std::sin(dir), std::cos(dir), 0.0);
     const earth::Radii R = earth::RadiiAt(tr.lat_rad);
     g.lat_rad = tr.lat_rad + sc.gnss.sigma_pos_m * np.y() / (R.R_M + tr.h_m);
     g.lon_rad =
         tr.lon_rad + sc.gnss.sigma_pos_m * np.x() / ((R.R_N + tr.h_m) * std::cos(tr.lat_rad));
-    g.h_m = tr.h_m + sc.gnss.sigma_pos_m * np.z();
+    g.h_m = tr.h_m + sc.gnss.sigma_pos_m * np.z() + (tr.C_n_b() * sc.gnss.lever_arm_b_m).z();
     g.sigma_v_mps = sc.gnss.sigma_v_mps;
     g.sigma_pos_m = sc.gnss.sigma_pos_m;
     out.gnss.push_back(g);
@@ -107,6 +116,7 @@ Flight ToFlight(const SimOutput& sim) {
   f.truth_drift_b = sim.drift_b;
   f.initial = sim.initial;
   f.gnss_latency_s = sim.gnss_latency_s;
+  f.model.lever_arm_b_m = sim.lever_arm_b_m;
   if (sim.arw_deg_per_sqrt_h > 0.0) {
     f.model.arw_deg_per_sqrt_h = sim.arw_deg_per_sqrt_h;
     f.model.entries.push_back({"imu.arw_deg_per_sqrt_h", sim.arw_deg_per_sqrt_h, "imu"});

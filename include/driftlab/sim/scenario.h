@@ -36,6 +36,9 @@ struct GnssModel {
   std::vector<Outage> outages;
   double outlier_fraction = 0.0;  ///< share of epochs with a velocity outlier
   double outlier_mps = 5.0;       ///< outlier size (random horizontal direction)
+  /// The antenna's position from the IMU in body RFU, m: the receiver measures the antenna's
+  /// velocity v + C_n_b (w_nb_b x l) and position.
+  Vec3 lever_arm_b_m = Vec3::Zero();
 };
 
 struct Scenario {

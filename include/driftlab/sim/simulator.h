@@ -23,6 +23,7 @@ struct SimOutput {
   /// The sensor's true white noise (the flight model a simulated flight declares; 0 = none).
   double arw_deg_per_sqrt_h = 0.0;
   double vrw_mps_per_sqrt_h = 0.0;
+  Vec3 lever_arm_b_m = Vec3::Zero();  ///< of the GNSS antenna (declared in flight.yaml)
 };
 
 struct SimulateOptions {
