@@ -6,4 +6,5 @@ imu: {file: ../datasets/heli-demo-30min/imu.csv, format: increments, axes: rfu,
 gnss: {file: ../datasets/heli-demo-30min/gnss.csv, latency_s: 0.0, sigma_v_mps: 0.05}
 truth: {file: ../datasets/heli-demo-30min/truth.csv, drift_deg_per_h: [2.0, -1.5, 1.0]}
 initial: {t_s: 0.0, lat_deg: 55.75, lon_deg: 37.62, h_m: 600.0,
-          v_enu_mps: [0.0, 50.0, 0.0], roll_deg: 0.0, pitch_deg: 0.0, heading_deg: 0.0}
+          v_enu_mps: [0.0, 50.0, 0.0], roll_deg: 0.0, pitch_deg: 0.0, heading_deg: 0.0,
+          attitude_sigma_deg: 0.1, heading_sigma_deg: 0.5, velocity_sigma_mps: 0.1}

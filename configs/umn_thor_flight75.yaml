@@ -8,18 +8,17 @@
 # Initial state at 205 s (on the runway, just before the take-off roll): position and velocity
 # interpolated from the GPS, attitude from the onboard EKF (nav.csv) at that frame.
 name: umn_thor_flight75
-imu: {file: ../datasets/umn-thor-flight75/imu.csv, format: umn_thor, axes: frd}
+imu: {file: ../datasets/umn-thor-flight75/imu.csv, format: umn_thor, axes: frd,
+      grade: mems}   # MEMS-class unit (docs/flight_model.md): priors for every method
 gnss: {file: ../datasets/umn-thor-flight75/gps.csv, format: umn_thor, latency_s: 0.0, sigma_v_mps: 0.3}
 onboard_gyro_bias: {file: ../datasets/umn-thor-flight75/nav.csv, format: umn_thor_nav}
 initial: {t_s: 205.0, lat_deg: 45.3285641242, lon_deg: -93.2303928346, h_m: 244.962,
           v_enu_mps: [0.0243, 0.0649, 0.1686],
-          roll_deg: 0.681, pitch_deg: 8.209, heading_deg: 29.071}
+          roll_deg: 0.681, pitch_deg: 8.209, heading_deg: 29.071,
+          # attitude from the onboard filter on the ground: a few degrees of tilt and heading
+          attitude_sigma_deg: 3, heading_sigma_deg: 10, velocity_sigma_mps: 1.0}
 end_t_s: 585.0
 # MEMS-class unit: drifts of thousands of deg/h and a noisy gyro; the closed-loop filter
 # (the default mode) with wide priors.
-kalman: {drift_sigma_deg_per_h: 3000, attitude_sigma_deg: 3, heading_sigma_deg: 10,
-         velocity_sigma_mps: 1.0, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}
-# The smoother keeps its tactical defaults (ARW 0.005 deg/sqrt(h)): its sigmas are then
-# optimistic for this unit. A MEMS section (arw 1, vrw 1 m/s/sqrt(h), wide priors) gives sigmas
-# of 5-8 deg/h but a worse corrected free-inertial run (E/N RMS 127.5/22.2 m/s against
-# 106.6/6.7), so it is not set here.
+kalman: {drift_sigma_deg_per_h: 3000, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}
+# The smoother starts from the flight model (grade: mems and the initial sigmas above).
