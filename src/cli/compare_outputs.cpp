@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@
 #include "driftlab/core/units.h"
 #include "driftlab/harness/compare.h"
 #include "driftlab/io/drift_io.h"
+#include "driftlab/io/method_options.h"
 #include "driftlab/io/text_writer.h"
 #include "estimator_factory.h"
 #include "report_figures.h"
@@ -80,11 +82,36 @@ void WriteEffectiveConfig(const std::string& path, const io::FlightSetup& setup)
   ins["vertical_time_constant_s"] = flight.ins.vertical_time_constant_s;
   ins["nav_rate_hz"] = flight.ins.nav_rate_hz;
   n["initial"]["t_s"] = NsToSeconds(flight.initial.t_ns);  // as snapped to the IMU
+  // The flight model and every option of every method, defaults included.
+  const FlightModel& m = flight.model;
+  n["imu"]["grade"] = m.grade;
+  n["imu"]["arw_deg_per_sqrt_h"] = m.arw_deg_per_sqrt_h;
+  n["imu"]["vrw_mps_per_sqrt_h"] = m.vrw_mps_per_sqrt_h;
+  n["imu"]["drift_sigma_deg_per_h"] = m.drift_sigma_deg_per_h;
+  n["imu"]["accel_bias_sigma_mps2"] = m.accel_bias_sigma_mps2;
+  n["imu"]["mounting_deg"] =
+      std::vector<double>{m.mounting_deg.x(), m.mounting_deg.y(), m.mounting_deg.z()};
+  n["initial"]["attitude_sigma_deg"] = m.attitude_sigma_deg;
+  n["initial"]["heading_sigma_deg"] = m.heading_sigma_deg;
+  n["initial"]["velocity_sigma_mps"] = m.velocity_sigma_mps;
+  n["initial"]["position_sigma_m"] = m.position_sigma_m;
+  n["gnss"]["lever_arm_b_m"] =
+      std::vector<double>{m.lever_arm_b_m.x(), m.lever_arm_b_m.y(), m.lever_arm_b_m.z()};
+  n["kalman"] = io::KalmanOptionsYaml(setup.kalman);
+  n["compensation"] = io::CompensationOptionsYaml(setup.compensation);
+  n["smoother"] = io::SmootherOptionsYaml(setup.smoother);
+  // Paths as absolute, so that config.yaml loads as a flight file from where it is.
+  namespace fs = std::filesystem;
+  const fs::path base = fs::absolute(flight.config_path).parent_path();
+  for (const char* section : {"imu", "gnss", "truth", "onboard_gyro_bias"})
+    if (n[section] && n[section].IsMap() && n[section]["file"])
+      n[section]["file"] =
+          (base / n[section]["file"].as<std::string>()).lexically_normal().string();
   YAML::Emitter e;
   e << n;
   io::TextWriter w(path);
-  w.Line("# Effective configuration of this run (the flight file " + flight.config_path +
-         ", with the values used where it left them out).");
+  w.Line("# Effective configuration of this run: the flight file " + flight.config_path +
+         " with every value used, defaults included (it loads as a flight file).");
   w.Line(e.c_str());
   w.Close();
 }

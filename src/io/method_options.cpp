@@ -1,5 +1,8 @@
 #include "driftlab/io/method_options.h"
 
+#include <string>
+#include <vector>
+
 #include "driftlab/core/units.h"
 
 namespace driftlab::io {
@@ -132,70 +135,182 @@ void LoadSmootherOptions(YamlMap& m, SmootherOptions* o) {
 
 namespace {
 
-/// (option key, the flight-model key it comes from, its value)
+const char* ModelName(ErrorModelKind k) { return k == ErrorModelKind::kPaper ? "paper" : "full"; }
+const char* ProjectionName(DriftProjection p) {
+  return p == DriftProjection::kHeadingOnly ? "heading_only" : "full";
+}
+
+}  // namespace
+
+YAML::Node KalmanOptionsYaml(const KalmanOptions& o) {
+  YAML::Node n;
+  n["mode"] = o.mode == KalmanMode::kOpenLoop ? "open_loop" : "closed_loop";
+  n["model"] = ModelName(o.model);
+  n["projection"] = ProjectionName(o.projection);
+  n["accel_bias_states"] = o.accel_bias_states;
+  n["propagation_interval_s"] = o.propagation_interval_s;
+  n["max_prediction_gap_s"] = o.max_prediction_gap_s;
+  n["gate_chi2"] = o.gate_chi2;
+  n["max_gate_lockout_s"] = o.max_gate_lockout_s;
+  n["history_interval_s"] = o.history_interval_s;
+  n["drift_sigma_deg_per_h"] = o.drift_sigma_deg_per_h;
+  n["attitude_sigma_deg"] = o.attitude_sigma_deg;
+  n["heading_sigma_deg"] = o.heading_sigma_deg;
+  n["velocity_sigma_mps"] = o.velocity_sigma_mps;
+  n["accel_bias_sigma_mps2"] = o.accel_bias_sigma_mps2;
+  n["arw_deg_per_sqrt_h"] = o.arw_deg_per_sqrt_h;
+  n["vrw_mps_per_sqrt_h"] = o.vrw_mps_per_sqrt_h;
+  n["drift_rw_deg_per_h_per_sqrt_h"] = o.drift_rw_deg_per_h_per_sqrt_h;
+  n["accel_bias_rw_mps2_per_sqrt_h"] = o.accel_bias_rw_mps2_per_sqrt_h;
+  n["gnss_sigma_v_mps"] = o.gnss_sigma_v_mps;
+  return n;
+}
+
+YAML::Node CompensationOptionsYaml(const CompensationOptions& o) {
+  YAML::Node n;
+  n["k1_per_s"] = o.k1_per_s;
+  n["projection"] = ProjectionName(o.projection);
+  n["settle_s"] = o.settle_s;
+  n["gnss_gap_s"] = o.gnss_gap_s;
+  n["open_loop"] = o.open_loop == OpenLoopFeedback::kZero     ? "zero"
+                   : o.open_loop == OpenLoopFeedback::kK1Zero ? "k1_zero"
+                                                              : "hold";
+  n["hold_tau_s"] = o.hold_tau_s;
+  n["batch_s"] = o.batch_s;
+  n["history_rate_hz"] = o.history_rate_hz;
+  n["history"] = o.history == CompensationHistory::kRaw ? "raw" : "running_mean";
+  YAML::Node m;
+  m["enabled"] = o.manoeuvre.enabled;
+  m["turn_rate_on_deg_s"] = o.manoeuvre.turn_rate_on_deg_s;
+  m["turn_rate_off_deg_s"] = o.manoeuvre.turn_rate_off_deg_s;
+  m["horiz_accel_on_mps2"] = o.manoeuvre.horiz_accel_on_mps2;
+  m["horiz_accel_off_mps2"] = o.manoeuvre.horiz_accel_off_mps2;
+  m["filter_tau_s"] = o.manoeuvre.filter_tau_s;
+  n["manoeuvre"] = m;
+  return n;
+}
+
+YAML::Node SmootherOptionsYaml(const SmootherOptions& o) {
+  YAML::Node n;
+  n["model"] = ModelName(o.model);
+  n["projection"] = ProjectionName(o.projection);
+  n["accel_bias_states"] = o.accel_bias_states;
+  n["process_noise"] = o.process_noise == SmootherProcessNoise::kZero ? "zero" : "from_imu";
+  n["arw_deg_per_sqrt_h"] = o.arw_deg_per_sqrt_h;
+  n["vrw_mps_per_sqrt_h"] = o.vrw_mps_per_sqrt_h;
+  n["propagation_interval_s"] = o.propagation_interval_s;
+  n["max_prediction_gap_s"] = o.max_prediction_gap_s;
+  n["prior_velocity_sigma_mps"] = o.prior_velocity_sigma_mps;
+  n["prior_tilt_sigma_deg"] = o.prior_tilt_sigma_deg;
+  n["prior_heading_sigma_deg"] = o.prior_heading_sigma_deg;
+  n["prior_drift_sigma_deg_per_h"] = o.prior_drift_sigma_deg_per_h;
+  n["prior_accel_bias_sigma_mps2"] = o.prior_accel_bias_sigma_mps2;
+  n["robust_loss"] = o.robust_loss == SmootherRobustLoss::kNone     ? "none"
+                     : o.robust_loss == SmootherRobustLoss::kCauchy ? "cauchy"
+                                                                    : "huber";
+  n["robust_loss_scale"] = o.robust_loss_scale;
+  n["max_iterations"] = o.max_iterations;
+  n["drift_tolerance_deg_per_h"] = o.drift_tolerance_deg_per_h;
+  n["step_tolerance_sigma"] = o.step_tolerance_sigma;
+  n["max_attitude_step_deg"] = o.max_attitude_step_deg;
+  n["covariance"] = o.covariance == SmootherCovariance::kElimination ? "elimination" : "ceres";
+  YAML::Node sv;
+  sv["max_num_iterations"] = o.solver.max_num_iterations;
+  sv["function_tolerance"] = o.solver.function_tolerance;
+  sv["gradient_tolerance"] = o.solver.gradient_tolerance;
+  sv["parameter_tolerance"] = o.solver.parameter_tolerance;
+  sv["initial_trust_region_radius"] = o.solver.initial_trust_region_radius;
+  sv["num_threads"] = o.solver.num_threads;
+  n["solver"] = sv;
+  return n;
+}
+
+namespace {
+
+/// One option of a method that comes from the flight model: its key in the method's section,
+/// the model's key, and the two fields. One table per method serves both the start values
+/// (…OptionsFor) and the sources in summary.json (RecordMethodSources).
+template <class Options>
 struct Link {
   const char* option;
   const char* model_key;
-  double value;
+  double Options::*option_field;
+  double FlightModel::*model_field;
 };
 
-void Record(const YamlMap& section, const std::string& name, const std::vector<Link>& links,
-            FlightModel* model) {
-  for (const Link& l : links) {
+const std::vector<Link<KalmanOptions>>& KalmanLinks() {
+  using K = KalmanOptions;
+  using M = FlightModel;
+  static const std::vector<Link<K>> links = {
+      {"arw_deg_per_sqrt_h", "imu.arw_deg_per_sqrt_h", &K::arw_deg_per_sqrt_h,
+       &M::arw_deg_per_sqrt_h},
+      {"vrw_mps_per_sqrt_h", "imu.vrw_mps_per_sqrt_h", &K::vrw_mps_per_sqrt_h,
+       &M::vrw_mps_per_sqrt_h},
+      {"drift_sigma_deg_per_h", "imu.drift_sigma_deg_per_h", &K::drift_sigma_deg_per_h,
+       &M::drift_sigma_deg_per_h},
+      {"accel_bias_sigma_mps2", "imu.accel_bias_sigma_mps2", &K::accel_bias_sigma_mps2,
+       &M::accel_bias_sigma_mps2},
+      {"attitude_sigma_deg", "initial.attitude_sigma_deg", &K::attitude_sigma_deg,
+       &M::attitude_sigma_deg},
+      {"heading_sigma_deg", "initial.heading_sigma_deg", &K::heading_sigma_deg,
+       &M::heading_sigma_deg},
+      {"velocity_sigma_mps", "initial.velocity_sigma_mps", &K::velocity_sigma_mps,
+       &M::velocity_sigma_mps},
+  };
+  return links;
+}
+
+const std::vector<Link<SmootherOptions>>& SmootherLinks() {
+  using S = SmootherOptions;
+  using M = FlightModel;
+  static const std::vector<Link<S>> links = {
+      {"arw_deg_per_sqrt_h", "imu.arw_deg_per_sqrt_h", &S::arw_deg_per_sqrt_h,
+       &M::arw_deg_per_sqrt_h},
+      {"vrw_mps_per_sqrt_h", "imu.vrw_mps_per_sqrt_h", &S::vrw_mps_per_sqrt_h,
+       &M::vrw_mps_per_sqrt_h},
+      {"prior_drift_sigma_deg_per_h", "imu.drift_sigma_deg_per_h", &S::prior_drift_sigma_deg_per_h,
+       &M::drift_sigma_deg_per_h},
+      {"prior_accel_bias_sigma_mps2", "imu.accel_bias_sigma_mps2", &S::prior_accel_bias_sigma_mps2,
+       &M::accel_bias_sigma_mps2},
+      {"prior_tilt_sigma_deg", "initial.attitude_sigma_deg", &S::prior_tilt_sigma_deg,
+       &M::attitude_sigma_deg},
+      {"prior_heading_sigma_deg", "initial.heading_sigma_deg", &S::prior_heading_sigma_deg,
+       &M::heading_sigma_deg},
+      {"prior_velocity_sigma_mps", "initial.velocity_sigma_mps", &S::prior_velocity_sigma_mps,
+       &M::velocity_sigma_mps},
+  };
+  return links;
+}
+
+template <class Options>
+Options From(const FlightModel& m, const std::vector<Link<Options>>& links) {
+  Options o;
+  for (const Link<Options>& l : links) o.*l.option_field = m.*l.model_field;
+  return o;
+}
+
+template <class Options>
+void Record(const YamlMap& section, const std::string& name, const Options& o,
+            const std::vector<Link<Options>>& links, FlightModel* model) {
+  for (const Link<Options>& l : links) {
     const std::string source = section.Has(l.option) ? name : model->SourceOf(l.model_key);
-    model->entries.push_back({name + "." + l.option, l.value, source.empty() ? "default" : source});
+    model->entries.push_back(
+        {name + "." + l.option, o.*l.option_field, source.empty() ? "default" : source});
   }
 }
 
 }  // namespace
 
-KalmanOptions KalmanOptionsFor(const FlightModel& m) {
-  KalmanOptions o;
-  o.arw_deg_per_sqrt_h = m.arw_deg_per_sqrt_h;
-  o.vrw_mps_per_sqrt_h = m.vrw_mps_per_sqrt_h;
-  o.drift_sigma_deg_per_h = m.drift_sigma_deg_per_h;
-  o.accel_bias_sigma_mps2 = m.accel_bias_sigma_mps2;
-  o.attitude_sigma_deg = m.attitude_sigma_deg;
-  o.heading_sigma_deg = m.heading_sigma_deg;
-  o.velocity_sigma_mps = m.velocity_sigma_mps;
-  return o;
-}
+KalmanOptions KalmanOptionsFor(const FlightModel& m) { return From(m, KalmanLinks()); }
 
-SmootherOptions SmootherOptionsFor(const FlightModel& m) {
-  SmootherOptions o;
-  o.arw_deg_per_sqrt_h = m.arw_deg_per_sqrt_h;
-  o.vrw_mps_per_sqrt_h = m.vrw_mps_per_sqrt_h;
-  o.prior_drift_sigma_deg_per_h = m.drift_sigma_deg_per_h;
-  o.prior_accel_bias_sigma_mps2 = m.accel_bias_sigma_mps2;
-  o.prior_tilt_sigma_deg = m.attitude_sigma_deg;
-  o.prior_heading_sigma_deg = m.heading_sigma_deg;
-  o.prior_velocity_sigma_mps = m.velocity_sigma_mps;
-  return o;
-}
+SmootherOptions SmootherOptionsFor(const FlightModel& m) { return From(m, SmootherLinks()); }
 
 void RecordMethodSources(const YamlMap& section, const KalmanOptions& o, FlightModel* model) {
-  Record(section, "kalman",
-         {{"arw_deg_per_sqrt_h", "imu.arw_deg_per_sqrt_h", o.arw_deg_per_sqrt_h},
-          {"vrw_mps_per_sqrt_h", "imu.vrw_mps_per_sqrt_h", o.vrw_mps_per_sqrt_h},
-          {"drift_sigma_deg_per_h", "imu.drift_sigma_deg_per_h", o.drift_sigma_deg_per_h},
-          {"accel_bias_sigma_mps2", "imu.accel_bias_sigma_mps2", o.accel_bias_sigma_mps2},
-          {"attitude_sigma_deg", "initial.attitude_sigma_deg", o.attitude_sigma_deg},
-          {"heading_sigma_deg", "initial.heading_sigma_deg", o.heading_sigma_deg},
-          {"velocity_sigma_mps", "initial.velocity_sigma_mps", o.velocity_sigma_mps}},
-         model);
+  Record(section, "kalman", o, KalmanLinks(), model);
 }
 
 void RecordMethodSources(const YamlMap& section, const SmootherOptions& o, FlightModel* model) {
-  Record(
-      section, "smoother",
-      {{"arw_deg_per_sqrt_h", "imu.arw_deg_per_sqrt_h", o.arw_deg_per_sqrt_h},
-       {"vrw_mps_per_sqrt_h", "imu.vrw_mps_per_sqrt_h", o.vrw_mps_per_sqrt_h},
-       {"prior_drift_sigma_deg_per_h", "imu.drift_sigma_deg_per_h", o.prior_drift_sigma_deg_per_h},
-       {"prior_accel_bias_sigma_mps2", "imu.accel_bias_sigma_mps2", o.prior_accel_bias_sigma_mps2},
-       {"prior_tilt_sigma_deg", "initial.attitude_sigma_deg", o.prior_tilt_sigma_deg},
-       {"prior_heading_sigma_deg", "initial.heading_sigma_deg", o.prior_heading_sigma_deg},
-       {"prior_velocity_sigma_mps", "initial.velocity_sigma_mps", o.prior_velocity_sigma_mps}},
-      model);
+  Record(section, "smoother", o, SmootherLinks(), model);
 }
 
 }  // namespace driftlab::io

@@ -12,6 +12,7 @@
 #include "driftlab/estimators/kalman_estimator.h"
 #include "driftlab/ins/free_inertial.h"
 #include "driftlab/io/flight_loader.h"
+#include "driftlab/io/method_options.h"
 #include "driftlab/io/simulation_files.h"
 #include "driftlab/sim/simulator.h"
 #include "test_util.h"
@@ -87,6 +88,40 @@ TEST(FlightModel, AFlightThatStatesNoSensorGetsANoteNamingTheAssumedGrade) {
   const auto r2 = test::RunCli("estimate " + declared + " --method kalman --out " + (dir2 / "out"));
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
   EXPECT_EQ(r2.output.find("no grade and no noise given"), std::string::npos) << r2.output;
+}
+
+std::string Emit(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << n;
+  return e.c_str();
+}
+
+TEST(FlightModel, ConfigYamlIsTheFullEffectiveConfigurationAndLoadsBack) {
+  test::TempDir dir("model_config");
+  const std::string path =
+      GoodFlight(dir,
+                 "kalman: {drift_sigma_deg_per_h: 300, gate_chi2: 16}\n"
+                 "compensation: {k1_per_s: 0.2, manoeuvre: {enabled: false}}\n",
+                 "grade: industrial");
+  const auto r = test::RunCli("compare " + path + " --methods kalman,compensation --no-figures " +
+                              "--out " + (dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string config = test::ReadFile(dir / "out/config.yaml");
+  // Every default is written: keys the flight file never named.
+  for (const char* key : {"max_gate_lockout_s", "hold_tau_s", "robust_loss_scale",
+                          "initial_trust_region_radius", "position_sigma_m", "lever_arm_b_m"})
+    EXPECT_NE(config.find(key), std::string::npos) << key;
+  const io::FlightSetup a = io::LoadFlightSetup(path);
+  const io::FlightSetup b = io::LoadFlightSetup(dir / "out/config.yaml");
+  EXPECT_EQ(Emit(io::KalmanOptionsYaml(a.kalman)), Emit(io::KalmanOptionsYaml(b.kalman)));
+  EXPECT_EQ(Emit(io::CompensationOptionsYaml(a.compensation)),
+            Emit(io::CompensationOptionsYaml(b.compensation)));
+  EXPECT_EQ(Emit(io::SmootherOptionsYaml(a.smoother)), Emit(io::SmootherOptionsYaml(b.smoother)));
+  EXPECT_DOUBLE_EQ(b.kalman.drift_sigma_deg_per_h, 300.0);
+  EXPECT_DOUBLE_EQ(b.smoother.prior_drift_sigma_deg_per_h,
+                   FindImuGrade("industrial")->drift_sigma_deg_per_h);
+  EXPECT_EQ(a.flight.imu.size(), b.flight.imu.size());
+  EXPECT_EQ(a.flight.initial.t_ns, b.flight.initial.t_ns);
 }
 
 /// 20 minutes of the helicopter flight with the GNSS antenna `arm_b_m` from the IMU.

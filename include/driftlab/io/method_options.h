@@ -19,6 +19,13 @@ void LoadCompensationOptions(YamlMap& m, CompensationOptions* o);
 /// Read `smoother:` into *o.
 void LoadSmootherOptions(YamlMap& m, SmootherOptions* o);
 
+/// Every option of a section as YAML (the keys Load*Options reads, every default included): the
+/// method sections of the effective configuration (config.yaml). Load*Options of the result
+/// gives the same options back.
+YAML::Node KalmanOptionsYaml(const KalmanOptions& o);
+YAML::Node CompensationOptionsYaml(const CompensationOptions& o);
+YAML::Node SmootherOptionsYaml(const SmootherOptions& o);
+
 /// The options a method starts from on a flight: its defaults with the flight model's noise and
 /// priors; its YAML section (Load*Options) then overrides. Every method sees the same model.
 KalmanOptions KalmanOptionsFor(const FlightModel& model);
