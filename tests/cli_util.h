@@ -51,6 +51,17 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+/// A short scenario (4 minutes and a turn, 50 Hz IMU, 5 Hz GNSS) for the CLI tests.
+inline constexpr const char* kShortScenario = R"(name: short
+start: {lat_deg: 55.75, lon_deg: 37.62, h_m: 600.0, speed_mps: 50.0}
+imu: {rate_hz: 50, gyro_drift_deg_per_h: [2.0, -1.5, 1.0], arw_deg_per_sqrt_h: 0.005}
+gnss: {rate_hz: 5, sigma_v_mps: 0.05}
+segments:
+  - {type: straight, duration_s: 120}
+  - {type: turn, angle_deg: 180, rate_deg_s: 3}
+  - {type: straight, duration_s: 120}
+)";
+
 inline std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;

@@ -1,10 +1,12 @@
 // Shared helpers for the tests: paths, scenarios, error metrics.
 #pragma once
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "driftlab/core/earth.h"
 #include "driftlab/core/flight.h"
@@ -62,6 +64,24 @@ inline double HorizontalErrorM(const NavState& a, const NavState& b) {
 /// Attitude error angle in radians.
 inline double AttitudeErrorRad(const NavState& a, const NavState& b) {
   return LogSO3(a.C_n_b().transpose() * b.C_n_b()).norm();
+}
+
+/// The largest horizontal position (m) and attitude (rad) errors of `nav` against the truth
+/// samples at the same times.
+struct NavErrors {
+  double max_pos_m = 0.0, max_att_rad = 0.0;
+};
+inline NavErrors MaxNavErrors(const std::vector<NavState>& nav,
+                              const std::vector<NavState>& truth) {
+  NavErrors e;
+  size_t j = 0;
+  for (const NavState& n : nav) {
+    while (j < truth.size() && truth[j].t_ns < n.t_ns) ++j;
+    if (j == truth.size() || truth[j].t_ns != n.t_ns) continue;
+    e.max_pos_m = std::max(e.max_pos_m, HorizontalErrorM(n, truth[j]));
+    e.max_att_rad = std::max(e.max_att_rad, AttitudeErrorRad(n, truth[j]));
+  }
+  return e;
 }
 
 /// 20 minutes of the helicopter flight (three turns and the climb), 50 Hz IMU.

@@ -25,15 +25,7 @@ namespace fs = std::filesystem;
 using test::RunCli;
 using test::TempDir;
 
-const char kScenario[] = R"(name: short
-start: {lat_deg: 55.75, lon_deg: 37.62, h_m: 600.0, speed_mps: 50.0}
-imu: {rate_hz: 50, gyro_drift_deg_per_h: [2.0, -1.5, 1.0], arw_deg_per_sqrt_h: 0.005}
-gnss: {rate_hz: 5, sigma_v_mps: 0.05}
-segments:
-  - {type: straight, duration_s: 120}
-  - {type: turn, angle_deg: 180, rate_deg_s: 3}
-  - {type: straight, duration_s: 120}
-)";
+const char* const kScenario = test::kShortScenario;
 
 /// One simulated flight in `tmp`/sim and `n` flight files f<i>.yaml beside it that share its
 /// data under distinct names; returns their names.

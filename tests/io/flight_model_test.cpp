@@ -208,14 +208,8 @@ TEST(FlightModel, BothImuTimeConventionsCloseThePerfectSensorRoundTrip) {
     noted = noted || n.find("is the increment from initial.t_s") != std::string::npos;
   EXPECT_TRUE(noted);
   const FreeInertialResult r = RunFreeInertial(increment, Vec3::Zero());
-  double max_pos = 0.0, max_att = 0.0;
-  size_t j = 0;
-  for (const NavState& n : r.nav) {
-    while (j < increment.truth.size() && increment.truth[j].t_ns < n.t_ns) ++j;
-    if (j == increment.truth.size() || increment.truth[j].t_ns != n.t_ns) continue;
-    max_pos = std::max(max_pos, test::HorizontalErrorM(n, increment.truth[j]));
-    max_att = std::max(max_att, test::AttitudeErrorRad(n, increment.truth[j]));
-  }
+  const test::NavErrors err = test::MaxNavErrors(r.nav, increment.truth);
+  const double max_pos = err.max_pos_m, max_att = err.max_att_rad;
   std::printf(
       "first row as the increment from initial.t_s, 60 min: %.3g m, %.3g arcsec, %.2e m/s\n",
       max_pos, max_att / units::kArcsecToRad, std::max(r.stats.max_e_mps, r.stats.max_n_mps));

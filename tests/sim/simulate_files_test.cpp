@@ -31,14 +31,8 @@ TEST(SimulateFiles, PerfectSensorFlightThroughTheFilesClosesTheRoundTrip) {
   fs::remove_all(dir);
 
   const FreeInertialResult r = RunFreeInertial(f, Vec3::Zero());
-  double max_pos = 0.0, max_att = 0.0;
-  size_t j = 0;
-  for (const NavState& n : r.nav) {
-    while (j < f.truth.size() && f.truth[j].t_ns < n.t_ns) ++j;
-    if (j == f.truth.size() || f.truth[j].t_ns != n.t_ns) continue;
-    max_pos = std::max(max_pos, test::HorizontalErrorM(n, f.truth[j]));
-    max_att = std::max(max_att, test::AttitudeErrorRad(n, f.truth[j]));
-  }
+  const test::NavErrors err = test::MaxNavErrors(r.nav, f.truth);
+  const double max_pos = err.max_pos_m, max_att = err.max_att_rad;
   EXPECT_LT(max_pos, 0.5);
   EXPECT_LT(max_att, 2.0 * units::kArcsecToRad);  // truth.csv stores attitude to 1e-7 deg
   EXPECT_LT(r.stats.max_e_mps, 2e-3);

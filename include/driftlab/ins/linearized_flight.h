@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "driftlab/core/flight.h"
-#include "driftlab/ins/strapdown.h"
 #include "driftlab/ins/error_model.h"
+#include "driftlab/ins/strapdown.h"
 
 namespace driftlab {
 

@@ -1,0 +1,133 @@
+// A MEMS-class flight whose file gives only `imu: {grade: mems, arw_deg_per_sqrt_h: 0.3,
+// vrw_mps_per_sqrt_h: 0.3}` (issue 12): the smoother, started from that flight model, lands
+// within 2 sigma of the truth with sigmas at the ARW floor ARW/sqrt(T) (0.52 deg/h for 20
+// minutes; within 1.5x of it on x and y), and over 20 seeds its errors match its sigmas (average
+// NEES inside the 95 % band). Without the flight model it claimed 0.02-0.04 deg/h.
+// The Kalman filter is not asserted here: on this turn-heavy flight (15 deg/s turns all along)
+// the closed loop diverges from the mems-grade prior (errors of 1e6 deg/h; issue 12's note),
+// while on a flight with a long straight leg it is within 2 sigma.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cli_util.h"
+#include "driftlab/core/units.h"
+#include "driftlab/io/flight_loader.h"
+#include "driftlab/io/simulation_files.h"
+#include "driftlab/sim/simulator.h"
+#include "driftlab/solvers/smoother_estimator.h"
+#include "test_util.h"
+
+namespace driftlab {
+namespace {
+
+constexpr double kDurationS = 1200.0;
+constexpr double kArwDegPerSqrtH = 0.3;
+
+sim::Scenario MemsTwentyMinutes() {
+  sim::Scenario sc = test::HeliScenario();
+  sc.imu.rate_hz = 50.0;
+  sc.imu.gyro_drift_deg_per_h = Vec3(40.0, -25.0, 15.0);
+  sc.imu.arw_deg_per_sqrt_h = kArwDegPerSqrtH;
+  sc.imu.vrw_mps_per_sqrt_h = 0.3;
+  sc.gnss.rate_hz = 5.0;
+  sc.gnss.sigma_v_mps = 0.1;
+  sc.profile.speed_mps = 30.0;
+  sc.profile.segments.clear();
+  auto seg = [](sim::Segment::Type t, double a, double b) {
+    sim::Segment s;
+    s.type = t;
+    if (t == sim::Segment::Type::kStraight) s.duration_s = a;
+    if (t == sim::Segment::Type::kTurn) s.angle_deg = a, s.rate_deg_s = b;
+    return s;
+  };
+  using T = sim::Segment::Type;
+  while (sc.profile.DurationS() < kDurationS - 130.0) {
+    for (const sim::Segment& s : {seg(T::kStraight, 40, 0), seg(T::kTurn, 180, 15),
+                                  seg(T::kStraight, 40, 0), seg(T::kTurn, -270, 15)})
+      sc.profile.segments.push_back(s);
+  }
+  sc.profile.segments.push_back(seg(T::kStraight, kDurationS - sc.profile.DurationS(), 0));
+  return sc;
+}
+
+/// The simulated flight through its files, with the flight file saying only the grade and the
+/// two noise densities (what a user of a MEMS unit would write).
+io::FlightSetup MemsFlight(const sim::Scenario& sc, std::uint64_t seed, const test::TempDir& dir,
+                           bool declare) {
+  io::WriteSimulation(sim::Simulate(sc, {seed}), dir.path().string());
+  std::string y = test::ReadFile(dir / "flight.yaml");
+  const size_t imu = y.find("imu: {");
+  const size_t end = y.find('}', imu);
+  y.replace(imu, end - imu + 1,
+            declare ? "imu: {file: imu.csv, format: increments, axes: rfu, grade: mems, "
+                      "arw_deg_per_sqrt_h: 0.3, vrw_mps_per_sqrt_h: 0.3}"
+                    : "imu: {file: imu.csv, format: increments, axes: rfu}");
+  std::ofstream(dir / "flight.yaml") << y;
+  return io::LoadFlightSetup(dir / "flight.yaml");
+}
+
+struct Result {
+  Vec3 error_deg_h, sigma_deg_h;
+};
+
+Result Smoother(const io::FlightSetup& s) {
+  const solvers::SmootherRun r = solvers::RunSmoother(s.flight, s.smoother);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.iterations, 5);
+  const double k = units::kRadPerSecToDegPerHour;
+  return {(r.estimate.drift_b - *s.flight.truth_drift_b) * k, r.estimate.sigma_b * k};
+}
+
+void Print(const char* what, const Result& r) {
+  std::printf("%-9s error [%7.3f %7.3f %7.3f] sigma [%.3f %.3f %.3f] deg/h\n", what,
+              r.error_deg_h.x(), r.error_deg_h.y(), r.error_deg_h.z(), r.sigma_deg_h.x(),
+              r.sigma_deg_h.y(), r.sigma_deg_h.z());
+}
+
+TEST(MemsFlightModel, GradeMemsGivesSigmasAtTheArwFloorAndEstimatesWithinTwoSigma) {
+  const sim::Scenario sc = MemsTwentyMinutes();
+  ASSERT_NEAR(sc.profile.DurationS(), kDurationS, 1e-6);
+  test::TempDir dir("mems_model");
+  const io::FlightSetup s = MemsFlight(sc, 1, dir, true);
+  EXPECT_EQ(s.flight.model.grade, "mems");
+  const double floor = kArwDegPerSqrtH / std::sqrt(kDurationS / 3600.0);  // 0.52 deg/h
+  for (const auto& [name, r] : {std::pair<const char*, Result>{"smoother", Smoother(s)}}) {
+    SCOPED_TRACE(name);
+    Print(name, r);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LT(std::abs(r.error_deg_h(i)), 2.0 * r.sigma_deg_h(i)) << "axis " << i;
+      EXPECT_GE(r.sigma_deg_h(i), floor) << "axis " << i << ": below the ARW floor";
+    }
+    for (int i = 0; i < 2; ++i) EXPECT_LT(r.sigma_deg_h(i), 1.5 * floor) << "axis " << i;
+  }
+  // The same flight with no sensor declared: the note names the grade that was assumed.
+  test::TempDir dir2("mems_model_undeclared");
+  const io::FlightSetup u = MemsFlight(sc, 1, dir2, false);
+  ASSERT_FALSE(u.flight.model.notes.empty());
+  EXPECT_NE(u.flight.model.notes[0].find("assumed imu.grade: tactical"), std::string::npos)
+      << u.flight.model.notes[0];
+}
+
+TEST(MemsFlightModel, NeesOfTwentySeedsIsInsideTheBandForTheSmoother) {
+  const sim::Scenario sc = MemsTwentyMinutes();
+  constexpr int kSeeds = 20;
+  double nees_smoother = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    test::TempDir dir("mems_nees_" + std::to_string(seed));
+    const io::FlightSetup s = MemsFlight(sc, static_cast<std::uint64_t>(seed), dir, true);
+    const Result m = Smoother(s);
+    nees_smoother += m.error_deg_h.cwiseQuotient(m.sigma_deg_h).squaredNorm();
+  }
+  // The sum of 20 NEES of 3 drifts ~ chi2(60): 2.5 % and 97.5 % points 40.48 and 83.30.
+  std::printf("MEMS 20 seeds: average NEES of the smoother %.2f (band [%.2f, %.2f])\n",
+              nees_smoother / kSeeds, 40.48 / kSeeds, 83.30 / kSeeds);
+  EXPECT_GT(nees_smoother, 40.48);
+  EXPECT_LT(nees_smoother, 83.30);
+}
+
+}  // namespace
+}  // namespace driftlab
