@@ -20,21 +20,24 @@ int main(int argc, char** argv) {
   driftlab::cli::AddMergeCommand(app);
   driftlab::cli::AddBenchCommand(app);
   driftlab::cli::AddRefineCommand(app);
+  using driftlab::io::ExitStatus;
+  using driftlab::io::Interrupted;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return ExitStatus(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return ExitStatus(app.exit(e));
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return 2;
+    return ExitStatus(2);
   } catch (const driftlab::InputError& e) {
-    std::fprintf(stderr, "driftlab: error: %s\n", e.what());
-    return 2;
+    // A signal removes the unfinished results under the writers: their failures are not news.
+    if (!Interrupted()) std::fprintf(stderr, "driftlab: error: %s\n", e.what());
+    return ExitStatus(2);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "driftlab: failed: %s\n", e.what());
-    return 1;
+    if (!Interrupted()) std::fprintf(stderr, "driftlab: failed: %s\n", e.what());
+    return ExitStatus(1);
   }
-  return 0;
+  return ExitStatus(0);
 }

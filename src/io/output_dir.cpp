@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -107,7 +108,7 @@ std::string FileTypeName(fs::file_type t) {
 
 // --- live temporary folders, for the signal thread ---
 struct Pending {
-  std::string temp, final, old;  // old: the previous result moved aside during Commit
+  std::string temp, final;
 };
 std::mutex& RegistryMutex() {
   static std::mutex m;
@@ -117,14 +118,18 @@ std::vector<Pending>& Registry() {
   static std::vector<Pending> r;
   return r;
 }
+/// Set, under the registry mutex, by the signal thread before it removes anything.
+std::atomic<bool> g_interrupted{false};
+
+/// Called by a thread that must not go on once a signal is being handled: the signal thread
+/// removes the unfinished results and ends the process with 128 + the signal number.
+[[noreturn]] void WaitForSignalExit() {
+  for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+}
 void Register(const std::string& temp, const std::string& final) {
   std::lock_guard<std::mutex> lock(RegistryMutex());
-  Registry().push_back({temp, final, ""});
-}
-void SetOld(const std::string& temp, const std::string& old) {
-  std::lock_guard<std::mutex> lock(RegistryMutex());
-  for (Pending& p : Registry())
-    if (p.temp == temp) p.old = old;
+  if (g_interrupted) WaitForSignalExit();
+  Registry().push_back({temp, final});
 }
 void Unregister(const std::string& temp) {
   std::lock_guard<std::mutex> lock(RegistryMutex());
@@ -136,19 +141,14 @@ void Unregister(const std::string& temp) {
     }
 }
 
-/// Undo one pending result: remove its temporary folder, put a moved-aside previous result back.
+/// Undo one pending result: remove its temporary folder. (A previous result is moved aside only
+/// inside Commit, under the registry mutex, so the signal thread never sees it moved aside.)
 void Abandon(const Pending& p) {
   std::error_code ec;
   // Other threads may still be writing into it: retry until it is gone.
   for (int attempt = 0; attempt < 20 && fs::exists(fs::symlink_status(p.temp, ec)); ++attempt) {
     fs::remove_all(p.temp, ec);
     if (ec) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  if (!p.old.empty() && fs::exists(fs::symlink_status(p.old, ec))) {
-    if (!fs::exists(fs::symlink_status(p.final, ec)))
-      fs::rename(p.old, p.final, ec);
-    else
-      fs::remove_all(p.old, ec);
   }
 }
 
@@ -295,20 +295,24 @@ OutputDir::OutputDir(std::string final_path, std::string kind,
   if (ec) throw InputError("--out", "cannot create '" + parent.string() + "': " + ec.message());
   RemoveStaleTempFolders(final_);
   temp_ = final_ + ".tmp-" + HostName() + "-" + std::to_string(::getpid());
-  Register(temp_, final_);
-  if (fs::exists(fs::symlink_status(temp_, ec)) && !MarkerKind(temp_).empty())
-    fs::remove_all(temp_, ec);
-  if (!fs::create_directory(temp_, ec) || ec) {
-    Unregister(temp_);
-    throw std::runtime_error("cannot create output folder " + temp_ + ": " +
-                             (ec ? ec.message() : "it exists"));
+  {
+    // Registered and created under the registry mutex: the signal thread either removes this
+    // folder or has already stopped the run before it exists.
+    std::lock_guard<std::mutex> lock(RegistryMutex());
+    if (g_interrupted) WaitForSignalExit();
+    if (fs::exists(fs::symlink_status(temp_, ec)) && !MarkerKind(temp_).empty())
+      fs::remove_all(temp_, ec);
+    if (!fs::create_directory(temp_, ec) || ec)
+      throw std::runtime_error("cannot create output folder " + temp_ + ": " +
+                               (ec ? ec.message() : "it exists"));
+    Registry().push_back({temp_, final_});
   }
   WriteMarker(temp_, kind_);
 }
 
 OutputDir::~OutputDir() {
   if (committed_) return;
-  Abandon({temp_, final_, ""});
+  Abandon({temp_, final_});
   Unregister(temp_);
 }
 
@@ -317,11 +321,14 @@ std::string OutputDir::File(const std::string& name) const { return temp_ + "/" 
 void OutputDir::Commit() {
   // Something may have appeared at the final path while the job ran: check again.
   CheckOutputTarget(final_, kind_, {});
+  // The renames and the unregistration happen under the registry mutex, so the signal thread
+  // sees either a pending result (and removes it) or a committed one (and leaves it).
+  std::lock_guard<std::mutex> lock(RegistryMutex());
+  if (g_interrupted) WaitForSignalExit();
   std::error_code ec;
   const std::string old = final_ + ".old-" + HostName() + "-" + std::to_string(::getpid());
   const bool had_old = fs::exists(fs::symlink_status(final_, ec));
   if (had_old) {
-    SetOld(temp_, old);
     fs::rename(final_, old, ec);
     if (ec) throw std::runtime_error("cannot replace " + final_ + ": " + ec.message());
   }
@@ -331,8 +338,20 @@ void OutputDir::Commit() {
     throw std::runtime_error("cannot move results into " + final_ + ": " + ec.message());
   }
   committed_ = true;
-  Unregister(temp_);
+  auto& r = Registry();
+  for (size_t i = 0; i < r.size(); ++i)
+    if (r[i].temp == temp_) {
+      r.erase(r.begin() + static_cast<long>(i));
+      break;
+    }
   if (had_old) fs::remove_all(old, ec);
+}
+
+bool Interrupted() { return g_interrupted.load(); }
+
+int ExitStatus(int rc) {
+  if (g_interrupted) WaitForSignalExit();
+  return rc;
 }
 
 void InstallSignalCleanup() {
@@ -350,6 +369,7 @@ void InstallSignalCleanup() {
       std::vector<Pending> pending;
       {
         std::lock_guard<std::mutex> lock(RegistryMutex());
+        g_interrupted = true;
         pending = Registry();
       }
       for (const Pending& p : pending) Abandon(p);

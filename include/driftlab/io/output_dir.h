@@ -70,4 +70,13 @@ class OutputDir {
 /// process, then exits with 128 + the signal number. Call once, first thing in main().
 void InstallSignalCleanup();
 
+/// Has a signal arrived (the signal thread is removing the unfinished results)?
+bool Interrupted();
+
+/// The exit status main() should return: `rc`, or, once a signal is being handled, never (the
+/// thread blocks while the signal thread removes the unfinished results and exits 128 + signal).
+/// A failure the removal itself caused (a file vanishing under a writer) thus never shows as
+/// exit 1.
+int ExitStatus(int rc);
+
 }  // namespace driftlab::io
