@@ -1,10 +1,11 @@
 # UMN Thor flight 75 (10 Oct 2012): 50 Hz MEMS IMU (FRD), 1 Hz GPS NED velocity; airborne
 # about 211-578 s. No independent truth: the figure of merit is how much each correction
 # reduces the free-inertial velocity error. The onboard 15-state EKF's gyro biases are shown
-# beside the estimates as an independent reference (not truth). Its p bias (-0.020 rad/s, i.e.
-# -0.020 on body y in RFU, all flight) is not borne out by the gyros themselves: the mean p on the
-# ground over 30-204 s (motor running) is -0.001 to +0.003 rad/s, and correcting the gyros with
-# the EKF's biases makes the free-inertial run worse (north RMS 383 m/s against 106 raw).
+# beside the estimates as an independent reference (not truth). The logged imu.csv columns have
+# those EKF biases subtracted from 24.8 s on; the umn_thor reader adds them back (imu.restore_raw,
+# the default for this format), so every method sees the raw sensors: their forward gyro (p, body
+# y in RFU) reads about -4140 deg/h of bias on the ground before take-off and after landing
+# (datasets/umn-thor-flight75/README.md, "Correction").
 # Initial state at 205 s (on the runway, just before the take-off roll): position and velocity
 # interpolated from the GPS, attitude from the onboard EKF (nav.csv) at that frame.
 name: umn_thor_flight75

@@ -107,6 +107,9 @@ void WriteEffectiveConfig(const std::string& path, const io::FlightSetup& setup)
     if (n[section] && n[section].IsMap() && n[section]["file"])
       n[section]["file"] =
           (base / n[section]["file"].as<std::string>()).lexically_normal().string();
+  if (n["imu"]["onboard_bias_file"])
+    n["imu"]["onboard_bias_file"] =
+        (base / n["imu"]["onboard_bias_file"].as<std::string>()).lexically_normal().string();
   YAML::Emitter e;
   e << n;
   io::TextWriter w(path);

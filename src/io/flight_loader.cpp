@@ -17,6 +17,7 @@
 #include "driftlab/io/nav_io.h"
 #include "driftlab/io/onboard_reader.h"
 #include "driftlab/io/strict_yaml.h"
+#include "driftlab/io/umn_thor_raw.h"
 
 namespace driftlab {
 
@@ -64,6 +65,13 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   imu_opt.allow_gaps = on_gap == "split";
   std::string unit_check = "error";
   imu.GetEnum("gyro_unit_check", {"error", "warn", "off"}, &unit_check);
+  // umn_thor: the logged sensors have the onboard EKF's biases subtracted; restore the raw ones.
+  bool restore_raw = imu_opt.format == "umn_thor";
+  imu.Get("restore_raw", &restore_raw);
+  std::string onboard_bias_file;
+  imu.Get("onboard_bias_file", &onboard_bias_file);
+  if (restore_raw && imu_opt.format != "umn_thor")
+    imu.Error("restore_raw", "only the umn_thor format logs bias-compensated sensors");
   if (!top.Has("imu")) top.Error("imu", "missing required section");
 
   // --- gnss ---
@@ -193,14 +201,51 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
     onboard_file = Resolve(yaml_path, onboard_file);
     CheckFile(top, "onboard_gyro_bias", onboard_file);
   }
+  if (restore_raw) {
+    if (onboard_bias_file.empty()) {
+      // The UMN log keeps the EKF's output in nav.csv beside imu.csv.
+      onboard_bias_file = (fs::path(imu_file).parent_path() / "nav.csv").string();
+      f.model.notes.push_back(
+          "imu: the raw sensors are restored with the onboard EKF's biases "
+          "from " +
+          onboard_bias_file + " (assumed: imu.onboard_bias_file not given)");
+    } else {
+      onboard_bias_file = Resolve(yaml_path, onboard_bias_file);
+    }
+    CheckFile(imu, "onboard_bias_file", onboard_bias_file);
+  } else if (imu_opt.format == "umn_thor") {
+    f.warnings.push_back(imu_file +
+                         ": imu.restore_raw: false: the gyros and accelerometers are "
+                         "used as logged, with the onboard EKF's bias estimates already "
+                         "subtracted (not the raw sensors)");
+  }
   errors->ThrowIfAny();
   for (const std::string* p : std::initializer_list<const std::string*>{
-           &yaml_path, &imu_file, &gnss_file, &truth_file, &onboard_file})
+           &yaml_path, &imu_file, &gnss_file, &truth_file, &onboard_file, &onboard_bias_file})
     if (!p->empty()) f.input_files.push_back(*p);
 
   // --- data ---
   f.gnss_latency_s = gnss_opt.latency_s;
   ImuLog log = ReadImu(imu_file, imu_opt);
+  if (restore_raw) {
+    const std::string axes = imu_opt.axes.empty() ? "frd" : imu_opt.axes;
+    const RawRestoreReport raw =
+        RestoreThorRawSensors(imu_file, onboard_bias_file, imu_opt.C_b_s * AxesToRfu(axes), &log);
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "imu: the onboard EKF's biases added back from %.2f s on (%ld frames): on the "
+                  "raw sensors' grid (0.05 deg/s, 0.03268 m/s^2) the logged gyros are in %.1f %% "
+                  "of frames, the restored in %.1f %%; the accelerometers %.1f %% and %.1f %%",
+                  raw.ekf_start_s, raw.frames, 100 * raw.gyro_on_grid_logged,
+                  100 * raw.gyro_on_grid_restored, 100 * raw.accel_on_grid_logged,
+                  100 * raw.accel_on_grid_restored);
+    f.model.notes.push_back(line);
+    if (raw.gyro_on_grid_restored < 0.9 && raw.gyro_on_grid_logged > raw.gyro_on_grid_restored)
+      f.warnings.push_back(imu_file +
+                           ": the logged gyros are on the raw sensors' grid more often "
+                           "than the restored ones: this log may be raw already "
+                           "(imu.restore_raw: false)");
+  }
   std::vector<GnssSample> gnss_all = ReadGnss(gnss_file, gnss_opt);
   if (!truth_file.empty()) f.truth = ReadNav(truth_file);
   if (!onboard_file.empty())
