@@ -6,19 +6,22 @@
 # the default for this format), so every method sees the raw sensors: their forward gyro (p, body
 # y in RFU) reads about -4140 deg/h of bias on the ground before take-off and after landing
 # (datasets/umn-thor-flight75/README.md, "Correction").
-# Initial state at 205 s (on the runway, just before the take-off roll): position and velocity
-# interpolated from the GPS, attitude from the onboard EKF (nav.csv) at that frame.
+# The flight starts at 30 s, on the ground, and ends at 696 s, after landing: it holds the
+# stationary minutes before take-off and after landing (about 180 s, the static method and the
+# zero-velocity updates; stationary: section for the thresholds) and two taxi runs. Initial
+# state at 30 s: position and velocity interpolated from the GPS, attitude from the onboard EKF
+# (nav.csv) at that frame.
 name: umn_thor_flight75
 imu: {file: ../datasets/umn-thor-flight75/imu.csv, format: umn_thor, axes: frd,
       grade: mems}   # MEMS-class unit (docs/flight_model.md): priors for every method
 gnss: {file: ../datasets/umn-thor-flight75/gps.csv, format: umn_thor, latency_s: 0.0, sigma_v_mps: 0.3}
 onboard_gyro_bias: {file: ../datasets/umn-thor-flight75/nav.csv, format: umn_thor_nav}
-initial: {t_s: 205.0, lat_deg: 45.3285641242, lon_deg: -93.2303928346, h_m: 244.962,
-          v_enu_mps: [0.0243, 0.0649, 0.1686],
-          roll_deg: 0.681, pitch_deg: 8.209, heading_deg: 29.071,
+initial: {t_s: 30.0, lat_deg: 45.3288373702, lon_deg: -93.2309521584, h_m: 249.415,
+          v_enu_mps: [-0.059, 0.196, 0.004],
+          roll_deg: 2.449, pitch_deg: 10.754, heading_deg: 83.462,
           # attitude from the onboard filter on the ground: a few degrees of tilt and heading
           attitude_sigma_deg: 3, heading_sigma_deg: 10, velocity_sigma_mps: 1.0}
-end_t_s: 585.0
+end_t_s: 696.0
 # MEMS-class unit: drifts of thousands of deg/h and a noisy gyro; the closed-loop filter
 # (the default mode) with wide priors.
 kalman: {drift_sigma_deg_per_h: 3000, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}

@@ -5,6 +5,7 @@
 #include "driftlab/core/input_error.h"
 #include "driftlab/estimators/compensation_estimator.h"
 #include "driftlab/estimators/kalman_estimator.h"
+#include "driftlab/estimators/static_estimator.h"
 #if DRIFTLAB_HAVE_SOLVERS
 #include "driftlab/solvers/smoother_estimator.h"
 #endif
@@ -18,6 +19,7 @@ std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method,
   if (method == "kalman") return std::make_unique<KalmanEstimator>(setup.kalman, false);
   if (method == "kalman_rts") return std::make_unique<KalmanEstimator>(setup.kalman, true);
   if (method == "compensation") return std::make_unique<CompensationEstimator>(setup.compensation);
+  if (method == "static") return std::make_unique<StaticEstimator>();
 #if DRIFTLAB_HAVE_SOLVERS
   if (method == "smoother") return std::make_unique<solvers::SmootherEstimator>(setup.smoother);
 #endif

@@ -1,13 +1,16 @@
 // Closed loop: the filter drives the mechanization (InsObserver), feeds every estimate back and
 // resets the error state (see kalman_track.h for the feedback and its signs).
 #include <cmath>
+#include <limits>
 
 #include "driftlab/core/earth.h"
 #include "driftlab/estimators/kalman_rts.h"
 #include "driftlab/estimators/kalman_track.h"
 #include "driftlab/estimators/kalman_update.h"
+#include "driftlab/estimators/static_estimator.h"
 #include "driftlab/ins/ins_runner.h"
 #include "driftlab/ins/linearized_flight.h"
+#include "driftlab/ins/stationary_detector.h"
 
 namespace driftlab {
 namespace {
@@ -22,6 +25,13 @@ class ClosedLoopFilter : public InsObserver {
         n_(o.ErrorModel().num_states()),
         prop_(o.ErrorModel(), o.propagation_interval_s),
         gate_(o.GateChi2(), o.max_gate_lockout_s) {
+    if (f.stationary.zupt) {
+      segments_ = DetectStationarySegments(f);
+      for (const StationarySegment& sg : segments_)
+        segment_drift_.push_back(EstimateStaticSegment(f, sg.from_ns, sg.to_ns));
+      segment_used_.assign(segments_.size(), false);
+      vertical_b_.assign(segments_.size(), Vec3::UnitZ());
+    }
     x_ = ErrVec::Zero(n_);
     x_filt_last_ = x_;
     P_ = P0_ = o.InitialCovariance();
@@ -45,6 +55,12 @@ class ClosedLoopFilter : public InsObserver {
   void OnImu(Strapdown& ins, const ImuSample& s) override {
     prop_.AddImuStep(ins, DtSeconds(prev_ns_, s.t_ns));
     prev_ns_ = s.t_ns;
+    if (!segments_.empty() && InSegment(segments_, s.t_ns) &&
+        DtSeconds(last_zupt_ns_, s.t_ns) >= flight_.stationary.zupt_interval_s - 1e-9) {
+      Epoch(ins, s.t_ns, nullptr, nullptr, /*zupt=*/true);
+      last_zupt_ns_ = s.t_ns;
+      return;
+    }
     if (PredictionEpochDue(flight_, next_gnss_, last_epoch_ns_, s.t_ns, opt_.max_prediction_gap_s))
       Epoch(ins, s.t_ns, nullptr, nullptr);
   }
@@ -77,7 +93,30 @@ class ClosedLoopFilter : public InsObserver {
   }
 
  private:
-  void Epoch(Strapdown& ins, TimeNs t_ns, const GnssSample* g, const NavState* at) {
+  /// The segment's static drift along the body vertical, the one direction of the drift a
+  /// filter at rest cannot see (it turns only the heading, which velocity does not show): a
+  /// scalar measurement on the drift states, once per segment, from the whole segment.
+  void VerticalDriftUpdate(size_t segment) {
+    const StaticSegmentEstimate& se = segment_drift_[segment];
+    if (!se.drift_b.allFinite()) return;
+    const Vec3 up_b = vertical_b_[segment];
+    const double sigma =
+        std::sqrt(up_b.dot(se.sigma_b.cwiseProduct(se.sigma_b).asDiagonal() * up_b));
+    const double z = up_b.dot(se.drift_b - drift_total_b_);
+    ErrVec h = ErrVec::Zero(n_);
+    h.segment<3>(kDriftX) = up_b;
+    const double y = z - h.dot(x_);
+    const double S = h.dot(P_ * h) + sigma * sigma;
+    const ErrVec K = P_ * h / S;
+    x_ += K * y;
+    ErrMat IKH = ErrMat::Identity(n_, n_) - K * h.transpose();
+    P_ = IKH * P_ * IKH.transpose() + K * (sigma * sigma) * K.transpose();
+    P_ = 0.5 * (P_ + P_.transpose());
+    ++out_->vertical_drift_updates;
+  }
+
+  void Epoch(Strapdown& ins, TimeNs t_ns, const GnssSample* g, const NavState* at,
+             bool zupt = false) {
     ErrMat A, Qd;
     prop_.Take(ins, &A, &Qd);
     // Prediction (x is zero after every reset, so x_pred = 0; kept general).
@@ -105,6 +144,25 @@ class ClosedLoopFilter : public InsObserver {
       }
       tr.innovations.push_back(in);
     }
+    if (zupt) {
+      // The first update of a segment also brings its static drift along the vertical.
+      for (size_t j = 0; j < segments_.size(); ++j)
+        if (!segment_used_[j] && segments_[j].from_ns <= t_ns && t_ns <= segments_[j].to_ns) {
+          segment_used_[j] = true;
+          const Mat3 C_n_b = ins.state().C_n_b();
+          vertical_b_[j] = C_n_b.transpose() * Vec3::UnitZ();
+          VerticalDriftUpdate(j);
+        }
+      const Eigen::Vector2d z = ins.state().v_n.head<2>();
+      const double s = flight_.stationary.zupt_sigma_mps;
+      const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * s * s;
+      const InnovationSample in = KalmanVelocityUpdate(z, R, opt_.GateChi2(), &x_, &P_);
+      if (in.used) {
+        ++tr.zupt_updates;
+      } else {
+        ++tr.zupt_rejected;
+      }
+    }
     if (smooth_) {
       x_filt_.push_back(x_);
       P_filt_.push_back(P_);
@@ -125,7 +183,7 @@ class ClosedLoopFilter : public InsObserver {
     x_.setZero();
 
     tr.t_ns.push_back(t_ns);
-    tr.has_measurement.push_back(g != nullptr);
+    tr.has_measurement.push_back(g != nullptr || zupt);
     tr.drift_b.push_back(drift_total_b_);
     tr.sigma_b.push_back(P_.diagonal().segment<3>(kDriftX).cwiseSqrt());
     tr.sigma_dv_mps.push_back(P_.diagonal().segment<2>(kDVE).cwiseSqrt());
@@ -147,6 +205,12 @@ class ClosedLoopFilter : public InsObserver {
   Vec3 accel_bias_total_b_ = Vec3::Zero();
   TimeNs prev_ns_ = 0, last_epoch_ns_ = 0;
   size_t next_gnss_ = 0;
+  // Stationary segments: zero-velocity updates and the static drift along the vertical.
+  std::vector<StationarySegment> segments_;
+  std::vector<StaticSegmentEstimate> segment_drift_;
+  std::vector<bool> segment_used_;
+  std::vector<Vec3> vertical_b_;
+  TimeNs last_zupt_ns_ = std::numeric_limits<TimeNs>::min() / 2;
   // Stored for the RTS pass.
   std::vector<ErrMat> A_, Qd_, P_filt_;
   std::vector<ErrVec> x_pred_, x_filt_;

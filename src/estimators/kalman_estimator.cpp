@@ -8,6 +8,7 @@
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/kalman_track.h"
+#include "driftlab/ins/stationary_detector.h"
 
 namespace driftlab {
 namespace {
@@ -119,6 +120,18 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
     dg.notes.push_back(
         Fmt("%ld of %ld GNSS epochs rejected by the chi-square gate", tr.rejected, tr.gnss_epochs));
   dg.figures.push_back({"gate_lockout_updates", static_cast<double>(tr.forced_updates)});
+  dg.figures.push_back({"zupt_updates", static_cast<double>(tr.zupt_updates)});
+  dg.figures.push_back({"zupt_rejected", static_cast<double>(tr.zupt_rejected)});
+  dg.figures.push_back({"vertical_drift_updates", static_cast<double>(tr.vertical_drift_updates)});
+  if (tr.zupt_updates + tr.zupt_rejected > 0)
+    dg.notes.push_back(
+        Fmt("stationary: %ld zero-velocity updates (%ld rejected by the gate) and "
+            "%ld static drifts along the vertical",
+            tr.zupt_updates, tr.zupt_rejected, tr.vertical_drift_updates));
+  if (!closed && !DetectStationarySegments(flight).empty() && flight.stationary.zupt)
+    dg.notes.push_back(
+        "open loop: the stationary segments are not used (zero-velocity updates "
+        "are made by the closed-loop filter only)");
   if (tr.forced_updates > 0)
     dg.notes.push_back(
         Fmt("%ld GNSS epochs taken ungated after %.3g s of consecutive "

@@ -9,8 +9,8 @@
 namespace driftlab {
 
 const std::vector<std::string>& MethodNames() {
-  static const std::vector<std::string> names = {"kalman", "kalman_rts", "compensation",
-                                                 "smoother"};
+  static const std::vector<std::string> names = {"kalman", "kalman_rts", "compensation", "smoother",
+                                                 "static"};
   return names;
 }
 

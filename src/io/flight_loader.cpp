@@ -7,6 +7,7 @@
 
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
+#include "driftlab/ins/stationary_detector.h"
 #include "driftlab/io/csv_reader.h"
 #include "driftlab/io/flight_model_yaml.h"
 #include "driftlab/io/gnss_reader.h"
@@ -145,6 +146,25 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   std::string why;
   if (!f.ins.Validate(&why)) ins.Error("", why);
 
+  // --- stationary segments ---
+  {
+    YamlMap st = top.Child("stationary");
+    StationaryOptions& so = f.stationary;
+    st.Get("detect", &so.detect);
+    st.Get("window_s", &so.window_s, Range::Closed(0.05, 60.0));
+    st.Get("gnss_speed_max_mps", &so.gnss_speed_max_mps, Range::Positive(100.0));
+    st.Get("gyro_std_max_deg_per_s", &so.gyro_std_max_deg_per_s, Range::Positive(1000.0));
+    st.Get("accel_std_max_mps2", &so.accel_std_max_mps2, Range::Positive(100.0));
+    st.Get("min_duration_s", &so.min_duration_s, Range::Positive(1.0e5));
+    st.Get("margin_s", &so.margin_s, Range::NonNegative(1.0e4));
+    st.Get("zupt", &so.zupt);
+    st.Get("zupt_sigma_mps", &so.zupt_sigma_mps, Range::Positive(10.0));
+    st.Get("zupt_interval_s", &so.zupt_interval_s, Range::Closed(0.01, 60.0));
+    st.CheckUnknown();
+    if (!so.Validate(&why)) st.Error("", why);
+  }
+
+  bool compare_methods_given = false;
   // --- estimators ---
   {
     // Each method starts from the flight model; its own section overrides.
@@ -164,12 +184,13 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   }
   {
     YamlMap c = top.Child("compare");
-    if (c.Get("methods", &setup.compare.methods)) {
+    compare_methods_given = c.Get("methods", &setup.compare.methods);
+    if (compare_methods_given) {
       const std::vector<std::string>& known = MethodNames();
       for (const std::string& m : setup.compare.methods)
         if (std::find(known.begin(), known.end(), m) == known.end())
-          c.Error("methods",
-                  "unknown method '" + m + "' (expected kalman|kalman_rts|compensation|smoother)");
+          c.Error("methods", "unknown method '" + m +
+                                 "' (expected kalman|kalman_rts|compensation|smoother|static)");
       if (setup.compare.methods.empty()) c.Error("methods", "expected at least one method");
       for (size_t i = 0; i < setup.compare.methods.size(); ++i)
         for (size_t k = 0; k < i; ++k)
@@ -340,6 +361,32 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   att.pitch_rad = units::DegToRad(att_deg_pitch);
   att.heading_rad = units::DegToRad(att_deg_heading);
   f.initial = MakeNavState(t0, units::DegToRad(lat_deg), units::DegToRad(lon_deg), h_m, v_enu, att);
+
+  // Stationary segments: the static method joins a comparison that names no methods.
+  const std::vector<StationarySegment> still = DetectStationarySegments(f);
+  if (!still.empty()) {
+    double total_s = 0.0;
+    std::string list;
+    for (const StationarySegment& sg : still) {
+      total_s += sg.DurationS();
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%s%.1f-%.1f s", list.empty() ? "" : ", ",
+                    NsToSeconds(sg.from_ns), NsToSeconds(sg.to_ns));
+      list += buf;
+    }
+    char line[160];
+    std::snprintf(line, sizeof line, "stationary: %zu segments, %.0f s in all (", still.size(),
+                  total_s);
+    f.model.notes.push_back(
+        line + list + ")" +
+        (f.stationary.zupt ? "; zero-velocity updates in the Kalman filter" : ""));
+    if (!compare_methods_given) {
+      setup.compare.methods.push_back("static");
+      f.model.notes.push_back(
+          "compare: the static method joins the comparison (stationary "
+          "segments; compare.methods to choose)");
+    }
+  }
   return setup;
 }
 

@@ -301,12 +301,23 @@ void Record(const YamlMap& section, const std::string& name, const Options& o,
 
 }  // namespace
 
-KalmanOptions KalmanOptionsFor(const FlightModel& m) { return From(m, KalmanLinks()); }
+KalmanOptions KalmanOptionsFor(const FlightModel& m) {
+  KalmanOptions o = From(m, KalmanLinks());
+  // An accelerometer bias of a few mg tilts the filter's level by as much and, unmodelled,
+  // turns into a drift error in every turn: estimate it when the sensor's class has such biases.
+  o.accel_bias_states = m.accel_bias_sigma_mps2 >= kAccelBiasStatesFromMps2;
+  return o;
+}
 
 SmootherOptions SmootherOptionsFor(const FlightModel& m) { return From(m, SmootherLinks()); }
 
 void RecordMethodSources(const YamlMap& section, const KalmanOptions& o, FlightModel* model) {
   Record(section, "kalman", o, KalmanLinks(), model);
+  const std::string from = model->SourceOf("imu.accel_bias_sigma_mps2");
+  model->entries.push_back({"kalman.accel_bias_states", o.accel_bias_states ? 1.0 : 0.0,
+                            section.Has("accel_bias_states") ? "kalman"
+                                                             : (from.empty() ? "default" : from) +
+                                                                   " (imu.accel_bias_sigma_mps2)"});
 }
 
 void RecordMethodSources(const YamlMap& section, const SmootherOptions& o, FlightModel* model) {

@@ -33,6 +33,31 @@ struct InsOptions {
   bool Validate(std::string* why) const;
 };
 
+/// How stationary segments (the vehicle at rest on the ground) are told apart, YAML section
+/// `stationary:`, and what the methods do with them. A window is stationary when every GNSS
+/// speed in it is below gnss_speed_max_mps (and GNSS is there) and the standard deviations of
+/// the gyros and accelerometers over it are below the limits; a segment is a run of stationary
+/// windows at least min_duration_s long, less margin_s at each end.
+struct StationaryOptions {
+  bool detect = true;                   ///< false: no segment (no static method, no ZUPT)
+  double window_s = 1.0;                ///< length of the windows the statistics are taken over
+  double gnss_speed_max_mps = 0.5;      ///< GNSS horizontal speed limit
+  double gyro_std_max_deg_per_s = 3.0;  ///< per axis (a taxiing aircraft: 6-30 deg/s)
+  double accel_std_max_mps2 = 0.3;      ///< per axis (engine vibration on the ground: 0.02-0.1)
+  double min_duration_s = 10.0;
+  double margin_s = 1.0;
+  bool zupt = true;              ///< zero-velocity updates in the Kalman filter
+  double zupt_sigma_mps = 0.05;  ///< 1-sigma of a zero-velocity update (per axis)
+  double zupt_interval_s = 1.0;  ///< one update this often while stationary
+  bool Validate(std::string* why) const;
+};
+
+/// One stationary segment.
+struct StationarySegment {
+  TimeNs from_ns = 0, to_ns = 0;
+  double DurationS() const { return DtSeconds(from_ns, to_ns); }
+};
+
 /// A reference series logged by the vehicle itself (e.g. the onboard EKF's gyro bias):
 /// not truth, shown beside the estimates.
 struct OnboardGyroBias {
@@ -54,6 +79,7 @@ struct Flight {
   NavState initial;
   double gnss_latency_s = 0.0;
   InsOptions ins;
+  StationaryOptions stationary;
   FlightModel model;
   std::optional<OnboardGyroBias> onboard_gyro_bias;
   /// What the loader changed or doubted (e.g. a flight split at an IMU gap), for the user.

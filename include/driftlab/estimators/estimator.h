@@ -81,7 +81,7 @@ inline std::string NumericalFailure(const DriftEstimate& e, bool every_axis = fa
 class DriftEstimator {
  public:
   virtual ~DriftEstimator() = default;
-  /// The method name used in summary.json and file names: kalman, kalman_rts, compensation,
+  /// The method name used in summary.json and file names: kalman, kalman_rts, compensation, static,
   /// smoother.
   virtual std::string name() const = 0;
   /// Estimate the gyro drifts of one flight. Throws InputError for configurations it cannot

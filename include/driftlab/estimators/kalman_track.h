@@ -43,6 +43,8 @@ struct KalmanTrack {
   std::vector<InnovationSample> innovations;
   long gnss_epochs = 0, updates = 0, rejected = 0;
   long forced_updates = 0;  ///< of the updates, taken ungated after a gate lock-out
+  long zupt_updates = 0, zupt_rejected = 0;  ///< zero-velocity updates while stationary
+  long vertical_drift_updates = 0;           ///< static drift along the vertical, one per segment
   /// Final accelerometer bias estimate [bx, by, 0] (m/s^2; NaN without accel_bias_states).
   Vec3 accel_bias_b = Vec3::Constant(kNaN);
   ErrVec x_final;  ///< final error state (open loop: the estimate; closed loop: pre-reset)

@@ -7,7 +7,7 @@
 
 namespace driftlab {
 
-/// Every method, in report order: kalman, kalman_rts, compensation, smoother.
+/// Every method, in report order: kalman, kalman_rts, compensation, smoother, static.
 const std::vector<std::string>& MethodNames();
 
 struct CompareOptions {
