@@ -21,6 +21,9 @@ endif()
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Ceres REQUIRED)
+# matio reads MATLAB logs (v5, v7 and v7.3 through HDF5): io/ only (imu.format: mat).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 set(DRIFTLAB_WARNINGS -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
     $<$<CXX_COMPILER_ID:GNU>:-Wno-deprecated-copy>)
@@ -41,13 +44,14 @@ if(DRIFTLAB_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
-# --- core library: Eigen and yaml-cpp only -------------------------------------------------
+# --- core library: Eigen, yaml-cpp, matio ------------------------------------------------
 file(GLOB DRIFTLAB_CORE_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/ins/*.cpp src/io/*.cpp src/sim/*.cpp src/estimators/*.cpp src/harness/*.cpp)
 add_library(driftlab_core ${DRIFTLAB_CORE_SOURCES})
 add_library(driftlab::core ALIAS driftlab_core)
 target_include_directories(driftlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(driftlab_core PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp)
+target_link_libraries(driftlab_core PRIVATE PkgConfig::MATIO)
 target_compile_options(driftlab_core PRIVATE ${DRIFTLAB_WARNINGS})
 
 # --- solvers: the only target that links Ceres ----------------------------------------------

@@ -7,8 +7,9 @@ file(GLOB_RECURSE DRIFTLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_executable(driftlab_tests ${DRIFTLAB_TEST_SOURCES})
 target_include_directories(driftlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
+# matio: the .mat tests write their own small MATLAB logs.
 target_link_libraries(driftlab_tests PRIVATE driftlab::core GTest::gtest GTest::gtest_main
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json PkgConfig::MATIO)
 target_compile_definitions(driftlab_tests PRIVATE
   DRIFTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DRIFTLAB_CLI="$<TARGET_FILE:driftlab>")
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)

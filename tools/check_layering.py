@@ -6,7 +6,7 @@ fails on an include against the allowed directions
     sim on core and ins only
 
 i.e. an area may include itself and the areas listed for it below, nothing else; yaml-cpp only in
-io/ and cli/; Ceres only in solvers/. Usage: check_layering.py [ROOT]; --self-test checks the
+io/ and cli/; Ceres only in solvers/; matio (<matio.h>) only in io/. Usage: check_layering.py [ROOT]; --self-test checks the
 checker on a tree of its own with one forbidden include of each kind. Exit 0 clean, 1 violations.
 """
 import os
@@ -26,7 +26,7 @@ ALLOWED = {
     "io": {"core", "ins", "sim", "estimators", "harness", "io"},
     "cli": {"core", "ins", "sim", "estimators", "solvers", "harness", "io", "cli"},
 }
-THIRD_PARTY = {"yaml-cpp": {"io", "cli"}, "ceres": {"solvers"}}
+THIRD_PARTY = {"yaml-cpp": {"io", "cli"}, "ceres": {"solvers"}, "matio": {"io"}}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^">]+)[">]')
 
 
@@ -65,7 +65,9 @@ def check(root):
                                 problems.append(f"{rel}:{lineno}: {area}/ includes {inc} "
                                                 f"({target}/ is not below {area}/)")
                         for lib, users in THIRD_PARTY.items():
-                            if first == lib and area not in users:
+                            # a directory (<ceres/ceres.h>) or a header of its own (<matio.h>)
+                            named = first == lib or first.startswith(lib + ".") or first.startswith(lib + "_")
+                            if named and area not in users:
                                 problems.append(f"{rel}:{lineno}: {area}/ includes {inc} "
                                                 f"(only {', '.join(sorted(users))} may)")
     return problems
@@ -77,8 +79,10 @@ def self_test():
         "src/estimators/b.cpp": '#include "driftlab/harness/compare.h"\n',
         "src/core/c.cpp": "#include <yaml-cpp/yaml.h>\n",
         "src/harness/d.cpp": "#include <ceres/ceres.h>\n",
+        "src/cli/e.cpp": "#include <matio.h>\n",
         "include/driftlab/core/ok.h": '#include "driftlab/core/time.h"\n#include <vector>\n',
-        "src/io/ok.cpp": '#include "driftlab/estimators/estimator.h"\n#include <yaml-cpp/yaml.h>\n',
+        "src/io/ok.cpp": '#include "driftlab/estimators/estimator.h"\n#include <yaml-cpp/yaml.h>\n'
+                         "#include <matio.h>\n",
         "solvers/ok.cpp": '#include <ceres/ceres.h>\n#include "driftlab/ins/strapdown.h"\n',
     }
     with tempfile.TemporaryDirectory() as root:
@@ -88,13 +92,13 @@ def self_test():
                 f.write(text)
         problems = check(root)
     expected = {"include/driftlab/ins/a.h", "src/estimators/b.cpp", "src/core/c.cpp",
-                "src/harness/d.cpp"}
+                "src/harness/d.cpp", "src/cli/e.cpp"}
     found = {p.split(":")[0] for p in problems}
-    if found != expected or len(problems) != 4:
+    if found != expected or len(problems) != 5:
         print("check_layering self-test FAILED: expected violations in", sorted(expected),
               "found", problems)
         return 1
-    print("check_layering self-test passed: 4 forbidden includes found, 3 allowed files clean")
+    print("check_layering self-test passed: 5 forbidden includes found, 3 allowed files clean")
     return 0
 
 

@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(cmake make g++ pkg-config
   libeigen3-dev libceres-dev libsuitesparse-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libgeographiclib-dev libgtest-dev libgmock-dev libbenchmark-dev libfast-float-dev
+  libgeographiclib-dev libgtest-dev libgmock-dev libbenchmark-dev libmatio-dev libfast-float-dev
   python3 python3-numpy python3-matplotlib)
 for arg in "$@"; do
   case "$arg" in

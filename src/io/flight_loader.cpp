@@ -13,6 +13,7 @@
 #include "driftlab/io/gyro_course_check.h"
 #include "driftlab/io/imu_reader.h"
 #include "driftlab/io/input_file.h"
+#include "driftlab/io/mat_columns_yaml.h"
 #include "driftlab/io/method_options.h"
 #include "driftlab/io/nav_io.h"
 #include "driftlab/io/onboard_reader.h"
@@ -56,7 +57,10 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   std::string imu_file;
   ImuReadOptions imu_opt;
   imu.Require("file", &imu_file);
-  imu.GetEnum("format", {"increments", "rates", "inertialnav_x8", "umn_thor"}, &imu_opt.format);
+  imu.GetEnum("format", {"increments", "rates", "inertialnav_x8", "umn_thor", "mat"},
+              &imu_opt.format);
+  LoadMatColumns(imu, imu_opt.format, {"increments", "rates", "inertialnav_x8", "umn_thor"},
+                 &imu_opt.mat);
   imu.GetEnum("axes", {"rfu", "frd", "flu"}, &imu_opt.axes);
   imu.Get("max_gap_s", &imu_opt.max_gap_s, Range::Positive(3600.0));
   std::string on_gap = "error";
@@ -71,7 +75,8 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   std::string gnss_file;
   GnssReadOptions gnss_opt;
   gnss.Require("file", &gnss_file);
-  gnss.GetEnum("format", {"canonical", "inertialnav_x8", "umn_thor"}, &gnss_opt.format);
+  gnss.GetEnum("format", {"canonical", "inertialnav_x8", "umn_thor", "mat"}, &gnss_opt.format);
+  LoadMatColumns(gnss, gnss_opt.format, {"canonical", "inertialnav_x8", "umn_thor"}, &gnss_opt.mat);
   gnss.Get("latency_s", &gnss_opt.latency_s, Range::Symmetric(10.0));
   gnss.Get("sigma_v_mps", &gnss_opt.sigma_v_mps, Range::Positive(kMaxSigmaVMps));
   gnss.Get("sigma_pos_m", &gnss_opt.sigma_pos_m, Range::Positive(kMaxSigmaPosM));

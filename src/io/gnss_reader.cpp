@@ -6,6 +6,7 @@
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/io/csv_reader.h"
+#include "driftlab/io/mat_table.h"
 #include "driftlab/io/text_writer.h"
 
 namespace driftlab::io {
@@ -16,33 +17,35 @@ std::string Fmt(double v) {
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
-}  // namespace
 
-std::vector<GnssSample> ReadGnss(const std::string& path, const GnssReadOptions& o) {
-  CsvReader r(path);
+/// The rows of a CSV file or of a MAT variable, checked and converted alike.
+template <class Rows>
+std::vector<GnssSample> ReadGnssRows(Rows& r, const std::string& path, const std::string& format,
+                                     const GnssReadOptions& o) {
   int t, lat, lon, h, ve, vn, vu, sv = -1, sp = -1, sats = -1;
   double vu_sign = 1.0;
-  if (o.format == "canonical") {
+  if (format == "canonical") {
     t = r.Require("t_s"), lat = r.Require("lat_deg"), lon = r.Require("lon_deg");
     h = r.Require("h_m"), ve = r.Require("v_e_mps"), vn = r.Require("v_n_mps");
     vu = r.Require("v_u_mps");
     sv = r.Find("sigma_v_mps"), sp = r.Find("sigma_pos_m");
-  } else if (o.format == "inertialnav_x8") {
+  } else if (format == "inertialnav_x8") {
     t = r.Require("t_boot_s"), lat = r.Require("lat_deg"), lon = r.Require("lon_deg");
     h = r.Require("alt_m"), ve = r.Require("vel_east_mps_derived");
     vn = r.Require("vel_north_mps_derived"), vu = r.Require("vel_down_mps");
     vu_sign = -1.0;
-  } else if (o.format == "umn_thor") {
+  } else if (format == "umn_thor") {
     t = r.Require("t_s"), lat = r.Require("lat_deg"), lon = r.Require("lon_deg");
     h = r.Require("alt_m"), ve = r.Require("ve_mps"), vn = r.Require("vn_mps");
     vu = r.Require("vd_mps");
     sats = r.Find("sat_visible");
     vu_sign = -1.0;
   } else {
-    throw InputError(path, "unknown GNSS format '" + o.format +
-                               "' (expected canonical|inertialnav_x8|umn_thor)");
+    throw InputError(
+        path, "unknown GNSS format '" + format + "' (expected canonical|inertialnav_x8|umn_thor)");
   }
   std::vector<GnssSample> out;
+  out.reserve(r.EstimatedRows());
   double t_prev = -1e300;
   while (r.Next()) {
     if (sats >= 0 && r.Number(sats) < 4) continue;  // no fix
@@ -83,6 +86,17 @@ std::vector<GnssSample> ReadGnss(const std::string& path, const GnssReadOptions&
   if (r.rows_read() == 0) throw InputError(path, "header only: expected GNSS data rows");
   if (out.empty()) throw InputError(path, "no usable GNSS rows");
   return out;
+}
+
+}  // namespace
+
+std::vector<GnssSample> ReadGnss(const std::string& path, const GnssReadOptions& o) {
+  if (o.format == "mat") {
+    MatTable r(path, o.mat);
+    return ReadGnssRows(r, path, o.mat.layout.empty() ? "canonical" : o.mat.layout, o);
+  }
+  CsvReader r(path);
+  return ReadGnssRows(r, path, o.format, o);
 }
 
 void WriteGnss(const std::string& path, const std::vector<GnssSample>& gnss) {

@@ -1,11 +1,15 @@
 #include "driftlab/io/imu_reader.h"
 
+#include <sys/mman.h>
+
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 
 #include "driftlab/core/input_error.h"
 #include "driftlab/io/csv_reader.h"
+#include "driftlab/io/mat_table.h"
 #include "driftlab/io/text_writer.h"
 
 namespace driftlab::io {
@@ -23,7 +27,8 @@ struct Columns {
   bool rates;
 };
 
-Columns Resolve(const CsvReader& r, const std::string& format) {
+template <class Rows>
+Columns Resolve(const Rows& r, const std::string& format) {
   auto req = [&](const char* n) { return r.Require(n); };
   if (format == "increments" || format == "rates") {
     if (r.HasColumn("dtheta_x_rad")) {
@@ -79,39 +84,36 @@ Columns Resolve(const CsvReader& r, const std::string& format) {
                                  "' (expected increments|rates|inertialnav_x8|umn_thor)");
 }
 
+/// Ask for transparent huge pages on the 2 MiB-aligned inside of a large buffer about to be
+/// filled: on a virtual machine a 4 KiB page fault costs about 10 us, and an hour of samples is
+/// 5000 of them. Only advice: where it is not supported nothing changes.
+void AdviseHugePages(void* data, size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 std::string Fmt(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
 
-}  // namespace
-
-Mat3 AxesToRfu(const std::string& axes) {
-  if (axes == "rfu") return Mat3::Identity();
-  if (axes == "frd") {
-    Mat3 C;  // x_rfu = y_frd (right), y_rfu = x_frd (forward), z_rfu = -z_frd (up)
-    C << 0, 1, 0, 1, 0, 0, 0, 0, -1;
-    return C;
-  }
-  if (axes == "flu") {
-    Mat3 C;  // x_rfu = -y_flu, y_rfu = x_flu, z_rfu = z_flu
-    C << 0, -1, 0, 1, 0, 0, 0, 0, 1;
-    return C;
-  }
-  throw InputError("", "unknown axes '" + axes + "' (expected rfu|frd|flu)");
-}
-
-ImuLog ReadImu(const std::string& path, const ImuReadOptions& o) {
-  CsvReader r(path);
-  const Columns c = Resolve(r, o.format);
+/// The rows of a CSV file or of a MAT variable, checked and converted alike.
+template <class Rows>
+ImuLog ReadImuRows(Rows& r, const std::string& path, const std::string& format,
+                   const ImuReadOptions& o) {
+  const Columns c = Resolve(r, format);
   const std::string axes =
       !o.axes.empty() ? o.axes
-                      : (o.format == "inertialnav_x8" || o.format == "umn_thor" ? "frd" : "rfu");
+                      : (format == "inertialnav_x8" || format == "umn_thor" ? "frd" : "rfu");
   const Mat3 C = o.C_b_s * AxesToRfu(axes);
 
   ImuLog log;
   std::vector<ImuSample>& out = log.samples;
+  out.reserve(r.EstimatedRows());  // no regrowth (and no transient copy) for a long log
+  AdviseHugePages(out.data(), out.capacity() * sizeof(ImuSample));
   bool have_prev = false;
   double t_prev = 0.0;
   Vec3 w_prev = Vec3::Zero(), f_prev = Vec3::Zero();
@@ -173,6 +175,32 @@ ImuLog ReadImu(const std::string& path, const ImuReadOptions& o) {
   if (r.rows_read() == 0) throw InputError(path, "header only: expected IMU data rows");
   if (out.empty()) throw InputError(path, "only one IMU row: expected at least two");
   return log;
+}
+
+}  // namespace
+
+Mat3 AxesToRfu(const std::string& axes) {
+  if (axes == "rfu") return Mat3::Identity();
+  if (axes == "frd") {
+    Mat3 C;  // x_rfu = y_frd (right), y_rfu = x_frd (forward), z_rfu = -z_frd (up)
+    C << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+    return C;
+  }
+  if (axes == "flu") {
+    Mat3 C;  // x_rfu = -y_flu, y_rfu = x_flu, z_rfu = z_flu
+    C << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+    return C;
+  }
+  throw InputError("", "unknown axes '" + axes + "' (expected rfu|frd|flu)");
+}
+
+ImuLog ReadImu(const std::string& path, const ImuReadOptions& o) {
+  if (o.format == "mat") {
+    MatTable r(path, o.mat);
+    return ReadImuRows(r, path, o.mat.layout.empty() ? "increments" : o.mat.layout, o);
+  }
+  CsvReader r(path);
+  return ReadImuRows(r, path, o.format, o);
 }
 
 void WriteImuIncrements(const std::string& path, const std::vector<ImuSample>& imu) {

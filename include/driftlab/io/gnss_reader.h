@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "driftlab/core/flight.h"
+#include "driftlab/io/mat_columns.h"
 
 namespace driftlab::io {
 
@@ -13,7 +14,8 @@ inline constexpr double kMaxSigmaVMps = 100.0;
 inline constexpr double kMaxSigmaPosM = 1.0e5;
 
 struct GnssReadOptions {
-  std::string format = "canonical";  ///< canonical | inertialnav_x8 | umn_thor
+  std::string format = "canonical";  ///< canonical | inertialnav_x8 | umn_thor | mat
+  MatColumns mat;                    ///< format mat only: where the layout's columns are
   double latency_s = 0.0;            ///< time of validity = t_s - latency_s
   double sigma_v_mps = 0.05;         ///< used where the file has no sigma column
   double sigma_pos_m = 2.0;

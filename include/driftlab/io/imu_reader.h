@@ -7,12 +7,15 @@
 
 #include "driftlab/core/nav_state.h"
 #include "driftlab/core/rotation.h"
+#include "driftlab/io/mat_columns.h"
 
 namespace driftlab::io {
 
 struct ImuReadOptions {
   /// increments | rates (canonical; either is detected by its header) | inertialnav_x8 | umn_thor
+  /// | mat (a MATLAB log: `mat` says where the columns of one of the other layouts are)
   std::string format = "increments";
+  MatColumns mat;  ///< format mat only
   /// rfu | frd: the axes of the file's columns. Empty: the format's own (rfu for canonical).
   std::string axes;
   /// Rotation from the file's (sensor) axes to body RFU applied after `axes` (identity default).
