@@ -41,7 +41,7 @@ void CheckFile(YamlMap& m, const std::string& key, const std::string& path) {
 
 }  // namespace
 
-FlightSetup LoadFlightSetup(const std::string& yaml_path) {
+FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& options) {
   const YAML::Node root = LoadYamlFile(yaml_path);
   auto errors = std::make_shared<YamlErrors>(yaml_path);
   YamlMap top(root, "", errors);
@@ -207,7 +207,9 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   f.gnss_latency_s = gnss_opt.latency_s;
   ImuLog log = ReadImu(imu_file, imu_opt);
   std::vector<GnssSample> gnss_all = ReadGnss(gnss_file, gnss_opt);
-  if (!truth_file.empty()) f.truth = ReadNav(truth_file);
+  if (!truth_file.empty() && options.truth_trajectory)
+    f.truth = ReadNav(truth_file,
+                      std::isfinite(end_t_s) ? SecondsToNs(end_t_s) : log.samples.back().t_ns);
   if (!onboard_file.empty())
     f.onboard_gyro_bias = ReadOnboardGyroBias(onboard_file, onboard_format);
 
@@ -247,19 +249,23 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
     t_end = gap.from_ns;
     break;
   }
+  // The samples kept are moved out of the log, not copied: one copy of the flight in memory.
+  log.samples.erase(std::find_if(first_after, log.samples.end(),
+                                 [&](const ImuSample& s) { return s.t_ns > t_end; }),
+                    log.samples.end());
+  log.samples.erase(log.samples.begin(), first_after);
   if (first_row_is_increment) {
     ImuSample first;
     first.t_ns = log.t_start_ns;
     const double dt = DtSeconds(t0, first.t_ns);
     first.dtheta_b = log.rates ? Vec3(log.first_a * dt) : log.first_a;
     first.dvel_b = log.rates ? Vec3(log.first_b * dt) : log.first_b;
-    f.imu.push_back(first);
+    log.samples.insert(log.samples.begin(), first);
     f.model.notes.push_back("imu: the first row (t = " + std::to_string(NsToSeconds(first.t_ns)) +
                             " s) is the increment from initial.t_s (" + std::to_string(t0_s) +
                             " s) on: the log starts after the initial state");
   }
-  for (auto it = first_after; it != log.samples.end() && it->t_ns <= t_end; ++it)
-    f.imu.push_back(*it);
+  f.imu = std::move(log.samples);
   if (f.imu.size() < 2)
     throw InputError(yaml_path, "no IMU samples between initial.t_s and end_t_s");
 
@@ -303,7 +309,9 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   return setup;
 }
 
-Flight LoadFlight(const std::string& yaml_path) { return LoadFlightSetup(yaml_path).flight; }
+Flight LoadFlight(const std::string& yaml_path, const LoadOptions& options) {
+  return LoadFlightSetup(yaml_path, options).flight;
+}
 
 }  // namespace io
 }  // namespace driftlab

@@ -19,7 +19,8 @@ std::vector<NavState> ReadNav(const std::string& path) {
   const int pitch = r.Require("pitch_deg"), hdg = r.Require("heading_deg");
   constexpr double kMaxNavSpeedMps = 2000.0;
   std::vector<NavState> out;
-  while (r.Next()) {
+  out.reserve(r.EstimatedRows());
+  while ((out.empty() || out.back().t_ns < until_ns) && r.Next()) {
     const TimeNs t_ns = SecondsToNs(r.Time(t));
     if (!out.empty() && t_ns <= out.back().t_ns)
       r.Fail(t_ns == out.back().t_ns ? "duplicate timestamp (expected strictly increasing time)"

@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::fwrite(data, 1, size, f);
   std::fclose(f);
   try {
-    driftlab::io::LoadFlight(path);
+    driftlab::io::LoadFlight(path, {true});
   } catch (const driftlab::InputError&) {
   } catch (const std::invalid_argument&) {
   }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -57,7 +58,7 @@ initial: {t_s: 0.0, lat_deg: 55.75, lon_deg: 37.62, h_m: 600.0,
 )";
 
 TEST_F(FlightLoaderTest, TheIssueFormLoads) {
-  const Flight f = LoadFlight(WriteYaml(kGood));
+  const Flight f = LoadFlight(WriteYaml(kGood), {/*truth_trajectory=*/true});
   EXPECT_EQ(f.name, "heli_moscow_60min");
   EXPECT_FALSE(f.imu.empty());
   EXPECT_FALSE(f.truth.empty());
@@ -167,6 +168,30 @@ TEST_F(FlightLoaderTest, BundledRealFlightConfigsLoad) {
   EXPECT_NEAR(last.x(), -0.00079, 1e-4);
   EXPECT_NEAR(last.y(), -0.0203, 1e-4);
   EXPECT_NEAR(last.z(), -0.0029, 1e-4);
+}
+
+// No command needs the reference trajectory: truth.csv is checked to exist but parsed only on
+// request, and then only up to the end of the flight.
+TEST_F(FlightLoaderTest, TruthIsParsedOnlyWhenAskedAndOnlyAsFarAsTheFlight) {
+  const Flight lazy = LoadFlight(WriteYaml(kGood));
+  EXPECT_TRUE(lazy.truth.empty());
+  ASSERT_TRUE(lazy.truth_drift_b.has_value());  // the drifts are read either way
+  EXPECT_NE(
+      std::find(lazy.input_files.begin(), lazy.input_files.end(), (dir_ / "truth.csv").string()),
+      lazy.input_files.end());
+  const Flight all = LoadFlight(WriteYaml(kGood), {true});
+  ASSERT_GT(all.truth.size(), 10u);
+  EXPECT_GE(all.truth.back().t_ns, all.imu.back().t_ns);
+  // With end_t_s: up to the first truth row at or after it.
+  const Flight cut = LoadFlight(WriteYaml(std::string(kGood) + "end_t_s: 60.0\n"), {true});
+  ASSERT_GE(cut.truth.size(), 2u);
+  EXPECT_GE(cut.truth.back().t_ns, SecondsToNs(60.0));
+  EXPECT_LT(cut.truth[cut.truth.size() - 2].t_ns, SecondsToNs(60.0));
+  EXPECT_LT(cut.truth.size(), all.truth.size());
+  // A broken truth file costs nothing unless it is read.
+  std::ofstream(dir_ / "truth.csv") << "not,a,trajectory\n";
+  EXPECT_NO_THROW(LoadFlight(WriteYaml(kGood)));
+  EXPECT_THROW(LoadFlight(WriteYaml(kGood), {true}), InputError);
 }
 
 }  // namespace

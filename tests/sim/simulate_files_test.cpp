@@ -27,7 +27,7 @@ TEST(SimulateFiles, PerfectSensorFlightThroughTheFilesClosesTheRoundTrip) {
       fs::temp_directory_path() / ("driftlab_simfiles_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   io::WriteSimulation(sim::Simulate(sc, {}), dir.string());
-  const Flight f = io::LoadFlight((dir / "flight.yaml").string());
+  const Flight f = io::LoadFlight((dir / "flight.yaml").string(), {true});
   fs::remove_all(dir);
 
   const FreeInertialResult r = RunFreeInertial(f, Vec3::Zero());

@@ -61,7 +61,7 @@ TEST(SmootherCli, EstimateAndRefineWriteTheirFiles) {
 
   // imu.csv is the raw log minus the smoother's correction (the in-process run on the same
   // files gives the same correction), to the file's print precision.
-  const io::FlightSetup setup = io::LoadFlightSetup(yaml);
+  const io::FlightSetup setup = io::LoadFlightSetup(yaml, {true});
   const Flight& flight = setup.flight;
   const solvers::SmootherRun run = solvers::RunSmoother(flight, setup.smoother);
   const io::ImuLog log = io::ReadImu(dir / "ref/imu.csv", {});

@@ -24,9 +24,16 @@ struct FlightSetup {
   CompareOptions compare;
 };
 
+struct LoadOptions {
+  /// Read truth.file into Flight::truth (up to end_t_s or the IMU's end). No command needs the
+  /// reference trajectory (truth.drift_deg_per_h is read either way), so by default the file is
+  /// only checked to exist and is not parsed: tests and tools that compare with it ask for it.
+  bool truth_trajectory = false;
+};
+
 /// Load and validate a flight file; throws InputError listing every problem found.
-FlightSetup LoadFlightSetup(const std::string& yaml_path);
+FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& options = {});
 /// The flight alone (data and flight model).
-Flight LoadFlight(const std::string& yaml_path);
+Flight LoadFlight(const std::string& yaml_path, const LoadOptions& options = {});
 
 }  // namespace driftlab::io
