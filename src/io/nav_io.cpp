@@ -1,5 +1,6 @@
 #include "driftlab/io/nav_io.h"
 
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -10,8 +11,20 @@
 #include "driftlab/io/text_writer.h"
 
 namespace driftlab::io {
+namespace {
 
-std::vector<NavState> ReadNav(const std::string& path) {
+/// Appends ",v" (just "v" to an empty line), v as printf("%.<digits>f") writes it: both are
+/// exact. std::to_chars is several times faster than printf, a fifth of an `ins` run's time.
+void Fixed(std::string* line, double v, int digits) {
+  char buf[400];  // the largest finite double has 309 digits before the point
+  const char* end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, digits).ptr;
+  if (!line->empty()) line->push_back(',');
+  line->append(buf, static_cast<size_t>(end - buf));
+}
+
+}  // namespace
+
+std::vector<NavState> ReadNav(const std::string& path, TimeNs until_ns) {
   CsvReader r(path);
   const int t = r.Require("t_s"), lat = r.Require("lat_deg"), lon = r.Require("lon_deg");
   const int h = r.Require("h_m"), ve = r.Require("v_e_mps"), vn = r.Require("v_n_mps");
@@ -47,6 +60,7 @@ std::vector<NavState> ReadNav(const std::string& path) {
 void WriteNav(const std::string& path, const std::vector<NavState>& nav) {
   TextWriter w(path);
   w.Line(kNavHeader);
+  std::string line;
   for (const NavState& s : nav) {
     if (!(std::isfinite(s.lat_rad) && std::isfinite(s.lon_rad) && std::isfinite(s.h_m) &&
           s.v_n.allFinite() && s.q_n_b.coeffs().allFinite()))
@@ -54,10 +68,17 @@ void WriteNav(const std::string& path, const std::vector<NavState>& nav) {
                                std::to_string(NsToSeconds(s.t_ns)) +
                                " s (the run diverged); nothing was written");
     const EulerAngles e = s.euler();
-    w.Printf("%.6f,%.11f,%.11f,%.4f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f", NsToSeconds(s.t_ns),
-             units::RadToDeg(s.lat_rad), units::RadToDeg(s.lon_rad), s.h_m, s.v_n.x(), s.v_n.y(),
-             s.v_n.z(), units::RadToDeg(e.roll_rad), units::RadToDeg(e.pitch_rad),
-             units::RadToDeg(e.heading_rad));
+    // "%.6f,%.11f,%.11f,%.4f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f"
+    line.clear();
+    Fixed(&line, NsToSeconds(s.t_ns), 6);
+    Fixed(&line, units::RadToDeg(s.lat_rad), 11);
+    Fixed(&line, units::RadToDeg(s.lon_rad), 11);
+    Fixed(&line, s.h_m, 4);
+    for (int i = 0; i < 3; ++i) Fixed(&line, s.v_n[i], 6);
+    Fixed(&line, units::RadToDeg(e.roll_rad), 7);
+    Fixed(&line, units::RadToDeg(e.pitch_rad), 7);
+    Fixed(&line, units::RadToDeg(e.heading_rad), 7);
+    w.Raw(line.data(), static_cast<int>(line.size()));
   }
   w.Close();
 }
