@@ -1,8 +1,13 @@
 // driftlab bench: reproducible speed and memory figures on a generated flight.
 #include <sys/resource.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -10,22 +15,57 @@
 #include "driftlab/core/input_error.h"
 #include "driftlab/harness/compare.h"
 #include "driftlab/ins/free_inertial.h"
+#include "driftlab/io/flight_loader.h"
+#include "driftlab/io/gnss_reader.h"
+#include "driftlab/io/imu_reader.h"
 #include "driftlab/io/method_options.h"
+#include "driftlab/io/nav_io.h"
 #include "driftlab/io/scenario_loader.h"
+#include "driftlab/io/simulation_files.h"
 #include "driftlab/sim/simulator.h"
 #include "estimator_factory.h"
 
 namespace driftlab::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 double Seconds(std::chrono::steady_clock::time_point a) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
 }
 
-double PeakRssMb() {
+/// The process's peak over the steps so far (the kernel's own high-water mark is reset per step).
+double g_process_peak_mb = 0.0;
+
+/// The resident high-water mark since the last ResetPeakRss (VmHWM; getrusage's peak where
+/// /proc is missing).
+double StepPeakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;  // kB on Linux
+  double mb = u.ru_maxrss / 1024.0;  // kB on Linux
+  if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    while (std::fgets(line, sizeof line, f))
+      if (std::strncmp(line, "VmHWM:", 6) == 0) mb = std::strtod(line + 6, nullptr) / 1024.0;
+    std::fclose(f);
+  }
+  g_process_peak_mb = std::max(g_process_peak_mb, mb);
+  return mb;
+}
+
+double PeakRssMb() {
+  StepPeakRssMb();
+  return g_process_peak_mb;
+}
+
+/// Start a step's own peak: Linux resets the resident high-water mark (VmHWM) to the current
+/// resident size on "5" in /proc/self/clear_refs (a no-op elsewhere).
+void ResetPeakRss() {
+  StepPeakRssMb();  // the peak up to here counts for the process
+  if (std::FILE* f = std::fopen("/proc/self/clear_refs", "w")) {
+    std::fputs("5", f);
+    std::fclose(f);
+  }
 }
 
 }  // namespace
@@ -64,31 +104,82 @@ void AddBenchCommand(CLI::App& app) {
     }
     std::fprintf(stderr, "bench: simulating %.2f h of %s at %.0f Hz IMU...\n",
                  sc.profile.DurationS() / 3600.0, sc.name.c_str(), sc.imu.rate_hz);
+    // The methods run on the flight as a user's run loads it: from the CSV files of the
+    // simulation, in a scratch folder removed at the end.
+    const fs::path scratch =
+        fs::temp_directory_path() / ("driftlab_bench_" + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    struct Remove {
+      fs::path p;
+      ~Remove() {
+        std::error_code ec;
+        fs::remove_all(p, ec);
+      }
+    } remove_scratch{scratch};
     auto t = std::chrono::steady_clock::now();
-    const sim::SimOutput sim = sim::Simulate(sc, {});
-    const double t_sim = Seconds(t);
-    io::FlightSetup setup;
-    setup.flight = sim::ToFlight(sim);
-    setup.kalman = io::KalmanOptionsFor(setup.flight.model);
-    setup.smoother = io::SmootherOptionsFor(setup.flight.model);
+    double t_sim = 0.0, t_write = 0.0;
+    size_t sim_rss_mb = 0;
+    {
+      const sim::SimOutput sim = sim::Simulate(sc, {});
+      t_sim = Seconds(t);
+      sim_rss_mb = static_cast<size_t>(PeakRssMb());
+      t = std::chrono::steady_clock::now();
+      io::WriteSimulation(sim, scratch.string());
+      t_write = Seconds(t);
+    }
+    std::printf("driftlab bench: %s at %.0f Hz IMU\n", sc.name.c_str(), sc.imu.rate_hz);
+    // The peak resident memory only grows: "so far" says what that step (or an earlier one)
+    // needed at most; "in step" is the peak of the step alone (Linux resets the high-water mark
+    // when asked), the memory held from earlier steps included.
+    std::printf("  %-36s %10s     %-42s %s\n", "step", "wall", "", "peak RSS in step / so far");
+    std::printf("  %-36s %10.3f s   %-42s %7zu MB\n", "simulate", t_sim, "", sim_rss_mb);
+    std::printf("  %-36s %10.3f s   %-42s\n", "write imu/gnss/truth.csv", t_write, "");
+
+    // Parse speed of each reader on its file, then the whole load of the flight file.
+    const std::string imu_csv = (scratch / "imu.csv").string();
+    const std::string gnss_csv = (scratch / "gnss.csv").string();
+    const std::string truth_csv = (scratch / "truth.csv").string();
+    char what[128];
+    auto parse = [&](const char* name, const std::string& file, auto read) {
+      ResetPeakRss();
+      const double mb = static_cast<double>(fs::file_size(file)) / 1e6;
+      const auto t0 = std::chrono::steady_clock::now();
+      const size_t rows = read(file);
+      const double s = Seconds(t0);
+      std::snprintf(what, sizeof what, "%.0f MB/s (%.1f MB, %zu rows)", mb / s, mb, rows);
+      std::printf("  %-36s %10.3f s   %-42s %7.0f / %.0f MB\n", name, s, what, StepPeakRssMb(),
+                  PeakRssMb());
+    };
+    parse("parse imu.csv", imu_csv,
+          [](const std::string& f) { return io::ReadImu(f, io::ImuReadOptions{}).samples.size(); });
+    parse("parse gnss.csv", gnss_csv,
+          [](const std::string& f) { return io::ReadGnss(f, io::GnssReadOptions{}).size(); });
+    parse("parse truth.csv", truth_csv, [](const std::string& f) { return io::ReadNav(f).size(); });
+    ResetPeakRss();
+    t = std::chrono::steady_clock::now();
+    io::FlightSetup setup = io::LoadFlightSetup((scratch / "flight.yaml").string());
+    const double t_load = Seconds(t);
+    const double load_mb =
+        static_cast<double>(fs::file_size(imu_csv) + fs::file_size(gnss_csv)) / 1e6;
+    std::snprintf(what, sizeof what, "%.0f MB/s of imu+gnss (truth not needed)", load_mb / t_load);
+    std::printf("  %-36s %10.3f s   %-42s %7.0f / %.0f MB\n", "load flight.yaml", t_load, what,
+                StepPeakRssMb(), PeakRssMb());
     Flight& flight = setup.flight;
     const double hours = flight.DurationS() / 3600.0;
+    const double flight_mb = static_cast<double>(flight.imu.size() * sizeof(ImuSample) +
+                                                 flight.gnss.size() * sizeof(GnssSample)) /
+                             1e6;
+    std::printf("  %-36s %.2f flight-hours, %zu IMU samples, %zu GNSS epochs: %.1f MB in memory\n",
+                "flight", hours, flight.imu.size(), flight.gnss.size(), flight_mb);
 
-    std::printf(
-        "driftlab bench: %s, %.2f flight-hours, %zu IMU samples (%.0f Hz), %zu GNSS epochs\n",
-        sc.name.c_str(), hours, flight.imu.size(), sc.imu.rate_hz, flight.gnss.size());
-    // The peak resident memory only grows: the figure after each step says what that step
-    // (or an earlier one) needed at most.
-    std::printf("  %-36s %10s     %-42s %s\n", "step", "wall", "", "peak RSS so far");
-    std::printf("  %-36s %10.3f s   %-42s %7.0f MB\n", "simulate", t_sim, "", PeakRssMb());
+    ResetPeakRss();
     t = std::chrono::steady_clock::now();
     const FreeInertialResult fi = RunFreeInertial(flight, Vec3::Zero(), false);
     const double t_mech = Seconds(t);
-    char what[128];
     std::snprintf(what, sizeof what, "%.2f M samples/s, %.4f s per flight-hour",
                   flight.imu.size() / t_mech / 1e6, t_mech / hours);
-    std::printf("  %-36s %10.3f s   %-42s %7.0f MB\n", "free-inertial run (mechanization)", t_mech,
-                what, PeakRssMb());
+    std::printf("  %-36s %10.3f s   %-42s %7.0f / %.0f MB\n", "free-inertial run (mechanization)",
+                t_mech, what, StepPeakRssMb(), PeakRssMb());
     (void)fi;
     std::vector<std::unique_ptr<DriftEstimator>> estimators;
     for (const std::string& m : args->methods) {
@@ -99,13 +190,14 @@ void AddBenchCommand(CLI::App& app) {
         std::printf("  %-36s %10s\n", m.c_str(), "not built");
         continue;
       }
+      ResetPeakRss();
       t = std::chrono::steady_clock::now();
       const DriftEstimate d = e->Run(flight);
       const double s = Seconds(t);
       std::snprintf(what, sizeof what, "%.3f s per flight-hour, %.0fx real time", s / hours,
                     hours * 3600.0 / s);
-      std::printf("  %-36s %10.3f s   %-42s %7.0f MB\n", ("estimate " + m).c_str(), s, what,
-                  PeakRssMb());
+      std::printf("  %-36s %10.3f s   %-42s %7.0f / %.0f MB\n", ("estimate " + m).c_str(), s, what,
+                  StepPeakRssMb(), PeakRssMb());
       // Where the time went, for estimators that report it (the smoother: per stage).
       std::string parts;
       for (const auto& [key, value] : d.diagnostics.figures) {
@@ -120,13 +212,14 @@ void AddBenchCommand(CLI::App& app) {
       if (!parts.empty()) std::printf("  %-36s %s\n", "", parts.c_str());
       estimators.push_back(std::move(e));
     }
+    ResetPeakRss();
     t = std::chrono::steady_clock::now();
     const ComparisonResult r = RunComparison(flight, estimators, CompareOptions{});
     const double t_cmp = Seconds(t);
     std::snprintf(what, sizeof what, "%.3f s per flight-hour, %.0fx real time", t_cmp / hours,
                   hours * 3600.0 / t_cmp);
-    std::printf("  %-36s %10.3f s   %-42s %7.0f MB\n", "compare (all of the above + re-runs)",
-                t_cmp, what, PeakRssMb());
+    std::printf("  %-36s %10.3f s   %-42s %7.0f / %.0f MB\n",
+                "compare (all of the above + re-runs)", t_cmp, what, StepPeakRssMb(), PeakRssMb());
     std::printf("  %-36s %10.1f MB\n", "peak resident memory", PeakRssMb());
     (void)r;
   });
