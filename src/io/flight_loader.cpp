@@ -14,6 +14,7 @@
 #include "driftlab/io/gyro_course_check.h"
 #include "driftlab/io/imu_reader.h"
 #include "driftlab/io/input_file.h"
+#include "driftlab/io/mat_columns_yaml.h"
 #include "driftlab/io/method_options.h"
 #include "driftlab/io/nav_io.h"
 #include "driftlab/io/onboard_reader.h"
@@ -42,7 +43,7 @@ void CheckFile(YamlMap& m, const std::string& key, const std::string& path) {
 
 }  // namespace
 
-FlightSetup LoadFlightSetup(const std::string& yaml_path) {
+FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& options) {
   const YAML::Node root = LoadYamlFile(yaml_path);
   auto errors = std::make_shared<YamlErrors>(yaml_path);
   YamlMap top(root, "", errors);
@@ -58,7 +59,10 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   std::string imu_file;
   ImuReadOptions imu_opt;
   imu.Require("file", &imu_file);
-  imu.GetEnum("format", {"increments", "rates", "inertialnav_x8", "umn_thor"}, &imu_opt.format);
+  imu.GetEnum("format", {"increments", "rates", "inertialnav_x8", "umn_thor", "mat"},
+              &imu_opt.format);
+  LoadMatColumns(imu, imu_opt.format, {"increments", "rates", "inertialnav_x8", "umn_thor"},
+                 &imu_opt.mat);
   imu.GetEnum("axes", {"rfu", "frd", "flu"}, &imu_opt.axes);
   imu.Get("max_gap_s", &imu_opt.max_gap_s, Range::Positive(3600.0));
   std::string on_gap = "error";
@@ -80,7 +84,8 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   std::string gnss_file;
   GnssReadOptions gnss_opt;
   gnss.Require("file", &gnss_file);
-  gnss.GetEnum("format", {"canonical", "inertialnav_x8", "umn_thor"}, &gnss_opt.format);
+  gnss.GetEnum("format", {"canonical", "inertialnav_x8", "umn_thor", "mat"}, &gnss_opt.format);
+  LoadMatColumns(gnss, gnss_opt.format, {"canonical", "inertialnav_x8", "umn_thor"}, &gnss_opt.mat);
   gnss.Get("latency_s", &gnss_opt.latency_s, Range::Symmetric(10.0));
   gnss.Get("sigma_v_mps", &gnss_opt.sigma_v_mps, Range::Positive(kMaxSigmaVMps));
   gnss.Get("sigma_pos_m", &gnss_opt.sigma_pos_m, Range::Positive(kMaxSigmaPosM));
@@ -268,7 +273,9 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
                            "(imu.restore_raw: false)");
   }
   std::vector<GnssSample> gnss_all = ReadGnss(gnss_file, gnss_opt);
-  if (!truth_file.empty()) f.truth = ReadNav(truth_file);
+  if (!truth_file.empty() && options.truth_trajectory)
+    f.truth = ReadNav(truth_file,
+                      std::isfinite(end_t_s) ? SecondsToNs(end_t_s) : log.samples.back().t_ns);
   if (!onboard_file.empty())
     f.onboard_gyro_bias = ReadOnboardGyroBias(onboard_file, onboard_format);
 
@@ -308,19 +315,23 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
     t_end = gap.from_ns;
     break;
   }
+  // The samples kept are moved out of the log, not copied: one copy of the flight in memory.
+  log.samples.erase(std::find_if(first_after, log.samples.end(),
+                                 [&](const ImuSample& s) { return s.t_ns > t_end; }),
+                    log.samples.end());
+  log.samples.erase(log.samples.begin(), first_after);
   if (first_row_is_increment) {
     ImuSample first;
     first.t_ns = log.t_start_ns;
     const double dt = DtSeconds(t0, first.t_ns);
     first.dtheta_b = log.rates ? Vec3(log.first_a * dt) : log.first_a;
     first.dvel_b = log.rates ? Vec3(log.first_b * dt) : log.first_b;
-    f.imu.push_back(first);
+    log.samples.insert(log.samples.begin(), first);
     f.model.notes.push_back("imu: the first row (t = " + std::to_string(NsToSeconds(first.t_ns)) +
                             " s) is the increment from initial.t_s (" + std::to_string(t0_s) +
                             " s) on: the log starts after the initial state");
   }
-  for (auto it = first_after; it != log.samples.end() && it->t_ns <= t_end; ++it)
-    f.imu.push_back(*it);
+  f.imu = std::move(log.samples);
   if (f.imu.size() < 2)
     throw InputError(yaml_path, "no IMU samples between initial.t_s and end_t_s");
 
@@ -390,7 +401,9 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path) {
   return setup;
 }
 
-Flight LoadFlight(const std::string& yaml_path) { return LoadFlightSetup(yaml_path).flight; }
+Flight LoadFlight(const std::string& yaml_path, const LoadOptions& options) {
+  return LoadFlightSetup(yaml_path, options).flight;
+}
 
 }  // namespace io
 }  // namespace driftlab
