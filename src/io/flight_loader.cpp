@@ -239,7 +239,8 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
       onboard_bias_file = Resolve(yaml_path, onboard_bias_file);
     }
     CheckFile(imu, "onboard_bias_file", onboard_bias_file);
-  } else if (imu_opt.format == "umn_thor") {
+  } else if (imu_opt.format == "umn_thor" ||
+             (imu_opt.format == "mat" && imu_opt.mat.layout == "umn_thor")) {
     f.warnings.push_back(imu_file +
                          ": imu.restore_raw: false: the gyros and accelerometers are "
                          "used as logged, with the onboard EKF's bias estimates already "

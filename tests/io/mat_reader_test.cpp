@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli_util.h"
 #include "driftlab/core/input_error.h"
 #include "driftlab/io/csv_reader.h"
 #include "driftlab/io/flight_loader.h"
@@ -296,11 +297,21 @@ TEST_F(MatReaderTest, ANonFiniteValueIsReportedAtItsRow) {
 // configs that point at them load to the samples of the CSV extracts.
 TEST(MatBundledLogs, TheOriginalThorLogGivesTheSamplesOfItsCsvExtract) {
   const std::string mat_yaml = test::SourcePath("configs/umn_thor_flight75_mat.yaml");
-  const std::string mat_file =
-      "/work/shared/datasets/umn-thor-flight75/"
-      "thor_flight75_WaypointTracker_150squareWaypointNew_2012_10_10.mat";
+  const std::string mat_file = test::SourcePath("../shared/datasets/") +
+                               "umn-thor-flight75/"
+                               "thor_flight75_WaypointTracker_150squareWaypointNew_2012_10_10.mat";
   if (!fs::exists(mat_file)) GTEST_SKIP() << mat_file << " is not on this machine";
-  const Flight csv = LoadFlight(test::SourcePath("configs/umn_thor_flight75.yaml"));
+  // The CSV flight as logged (the .mat holds the same bias-compensated sensors; the CSV flight
+  // restores the raw ones by default).
+  test::TempDir dir("mat_thor_csv");
+  std::string y = test::ReadFileText(test::SourcePath("configs/umn_thor_flight75.yaml"));
+  for (size_t at = y.find("../datasets"); at != std::string::npos; at = y.find("../datasets"))
+    y.replace(at, 11, test::SourcePath("datasets"));
+  const size_t grade = y.find("grade: mems}");
+  ASSERT_NE(grade, std::string::npos);
+  y.replace(grade, 12, "grade: mems, restore_raw: false}");
+  std::ofstream(dir / "thor.yaml") << y;
+  const Flight csv = LoadFlight(dir / "thor.yaml");
   const Flight mat = LoadFlight(mat_yaml);
   ASSERT_EQ(csv.imu.size(), mat.imu.size());
   // The CSV prints the times to the millisecond; the MAT times are single-precision values
@@ -325,7 +336,8 @@ TEST(MatBundledLogs, TheOriginalThorLogGivesTheSamplesOfItsCsvExtract) {
 }
 
 TEST(MatBundledLogs, TheOriginalX8LogGivesTheImuSamplesOfItsCsvExtract) {
-  const std::string mat_file = "/work/shared/datasets/inertialnav-x8-testlog2/TestLog2.mat";
+  const std::string mat_file =
+      test::SourcePath("../shared/datasets/") + "inertialnav-x8-testlog2/TestLog2.mat";
   if (!fs::exists(mat_file)) GTEST_SKIP() << mat_file << " is not on this machine";
   const Flight csv = LoadFlight(test::SourcePath("configs/inertialnav_x8_testlog2.yaml"));
   const Flight mat = LoadFlight(test::SourcePath("configs/inertialnav_x8_testlog2_mat.yaml"));
