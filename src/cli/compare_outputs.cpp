@@ -161,6 +161,8 @@ CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::st
   j["flight"] = flight.name;
   j["duration_s"] = flight.DurationS();
   j["model"] = ModelJson(flight.model);
+  j["gnss"] = GnssJson(flight);
+  j["stationary"] = StationaryJson(flight);
   if (flight.truth_drift_b) j["truth_drift_deg_per_h"] = DegPerHour(*flight.truth_drift_b);
   Json methods, after;
   for (const MethodComparison& m : r.methods) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "driftlab/core/units.h"
+#include "driftlab/ins/stationary_detector.h"
 #include "driftlab/io/text_writer.h"
 
 namespace driftlab::cli {
@@ -60,6 +61,22 @@ Json ModelJson(const FlightModel& m) {
   j["values"] = values;
   j["notes"] = m.notes;
   return j;
+}
+
+Json GnssJson(const Flight& f) {
+  Json j;
+  j["latency_s"] = f.gnss_latency_s;
+  j["latency_sigma_s"] = f.gnss_latency_source == "auto" ? Json(f.gnss_latency_sigma_s) : Json();
+  j["latency_source"] = f.gnss_latency_source;
+  j["epochs"] = f.gnss.size();
+  return j;
+}
+
+Json StationaryJson(const Flight& f) {
+  Json segments = Json::array();
+  for (const StationarySegment& s : DetectStationarySegments(f))
+    segments.push_back({{"from_s", NsToSeconds(s.from_ns)}, {"to_s", NsToSeconds(s.to_ns)}});
+  return {{"segments", segments}, {"zupt", f.stationary.zupt}};
 }
 
 }  // namespace driftlab::cli

@@ -7,6 +7,7 @@
 
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
+#include "driftlab/harness/gnss_latency.h"
 #include "driftlab/ins/stationary_detector.h"
 #include "driftlab/io/csv_reader.h"
 #include "driftlab/io/flight_model_yaml.h"
@@ -86,7 +87,16 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
   gnss.Require("file", &gnss_file);
   gnss.GetEnum("format", {"canonical", "inertialnav_x8", "umn_thor", "mat"}, &gnss_opt.format);
   LoadMatColumns(gnss, gnss_opt.format, {"canonical", "inertialnav_x8", "umn_thor"}, &gnss_opt.mat);
-  gnss.Get("latency_s", &gnss_opt.latency_s, Range::Symmetric(10.0));
+  // latency_s: a number, or auto (estimated from the data once the flight is loaded).
+  bool latency_auto = false;
+  if (gnss.node()["latency_s"] && gnss.node()["latency_s"].IsScalar() &&
+      gnss.node()["latency_s"].Scalar() == "auto") {
+    std::string ignored;
+    gnss.Get("latency_s", &ignored);  // marks the key as read
+    latency_auto = true;
+  } else {
+    gnss.Get("latency_s", &gnss_opt.latency_s, Range::Symmetric(10.0));
+  }
   gnss.Get("sigma_v_mps", &gnss_opt.sigma_v_mps, Range::Positive(kMaxSigmaVMps));
   gnss.Get("sigma_pos_m", &gnss_opt.sigma_pos_m, Range::Positive(kMaxSigmaPosM));
   if (!top.Has("gnss")) top.Error("gnss", "missing required section");
@@ -373,6 +383,28 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
   att.pitch_rad = units::DegToRad(att_deg_pitch);
   att.heading_rad = units::DegToRad(att_deg_heading);
   f.initial = MakeNavState(t0, units::DegToRad(lat_deg), units::DegToRad(lon_deg), h_m, v_enu, att);
+
+  // gnss.latency_s: auto: the latency that best explains the filter's innovations.
+  if (latency_auto) {
+    const LatencyEstimate lat = EstimateGnssLatency(f, gnss_all, setup.kalman);
+    char line[400];
+    if (lat.ok) {
+      ApplyGnssLatency(&f, gnss_all, lat.latency_s);
+      f.gnss_latency_sigma_s = lat.sigma_s;
+      f.gnss_latency_source = "auto";
+      std::snprintf(line, sizeof line,
+                    "gnss.latency_s: auto: %.3f +/- %.3f s from the Kalman filter's innovations "
+                    "(mean NIS %.2f at 0 s, %.2f at the estimate; %d filter runs); every method "
+                    "uses it",
+                    lat.latency_s, lat.sigma_s, lat.nis_mean_at_zero, lat.nis_mean_at_estimate,
+                    lat.runs);
+      f.model.notes.push_back(line);
+    } else {
+      f.gnss_latency_source = "auto (not determined: 0 used)";
+      f.warnings.push_back(gnss_file + ": gnss.latency_s: auto: not determined (" + lat.reason +
+                           "); 0 s is used");
+    }
+  }
 
   // Stationary segments: the static method joins a comparison that names no methods.
   const std::vector<StationarySegment> still = DetectStationarySegments(f);
