@@ -39,6 +39,8 @@ bool SmootherOptions::Validate(std::string* why) const {
   }
   if (!Positive(propagation_interval_s))
     return *why = "smoother.propagation_interval_s must be > 0", false;
+  if (!NonNegative(node_interval_s))
+    return *why = "smoother.node_interval_s must be >= 0 (0 = a node at every GNSS epoch)", false;
   if (!Positive(max_prediction_gap_s))
     return *why = "smoother.max_prediction_gap_s must be > 0", false;
   if (!(NonNegative(prior_velocity_sigma_mps) && NonNegative(prior_tilt_sigma_deg) &&

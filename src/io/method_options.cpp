@@ -77,7 +77,13 @@ void LoadCompensationOptions(YamlMap& m, CompensationOptions* o) {
 }
 
 void LoadSmootherOptions(YamlMap& m, SmootherOptions* o) {
-  std::string s = o->model == ErrorModelKind::kPaper ? "paper" : "full";
+  std::string s = o->formulation == SmootherFormulation::kLinear ? "linear" : "factor_graph";
+  if (m.GetEnum("formulation", {"factor_graph", "linear"}, &s))
+    o->formulation =
+        s == "linear" ? SmootherFormulation::kLinear : SmootherFormulation::kFactorGraph;
+  m.Get("node_interval_s", &o->node_interval_s, Range::NonNegative(3600.0));
+  m.Get("use_gnss_position", &o->use_gnss_position);
+  s = o->model == ErrorModelKind::kPaper ? "paper" : "full";
   if (m.GetEnum("model", {"full", "paper"}, &s))
     o->model = s == "paper" ? ErrorModelKind::kPaper : ErrorModelKind::kFull;
   s = o->projection == DriftProjection::kHeadingOnly ? "heading_only" : "full";
@@ -192,6 +198,9 @@ YAML::Node CompensationOptionsYaml(const CompensationOptions& o) {
 
 YAML::Node SmootherOptionsYaml(const SmootherOptions& o) {
   YAML::Node n;
+  n["formulation"] = o.formulation == SmootherFormulation::kLinear ? "linear" : "factor_graph";
+  n["node_interval_s"] = o.node_interval_s;
+  n["use_gnss_position"] = o.use_gnss_position;
   n["model"] = ModelName(o.model);
   n["projection"] = ProjectionName(o.projection);
   n["accel_bias_states"] = o.accel_bias_states;

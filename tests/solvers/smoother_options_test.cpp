@@ -66,6 +66,25 @@ TEST(SmootherOptions, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(p.sigma(kAccelBiasY), 0.01);
 }
 
+TEST(SmootherOptions, ReadsTheFactorGraphKeys) {
+  const SmootherOptions o =
+      Load("{formulation: factor_graph, node_interval_s: 1.0, use_gnss_position: true}");
+  EXPECT_EQ(o.formulation, SmootherFormulation::kFactorGraph);
+  EXPECT_DOUBLE_EQ(o.node_interval_s, 1.0);
+  EXPECT_TRUE(o.use_gnss_position);
+  EXPECT_EQ(Load("{formulation: linear}").formulation, SmootherFormulation::kLinear);
+  std::string errors;
+  Load("{formulation: graph, node_interval_s: -1}", &errors);
+  for (const char* what :
+       {"smoother.formulation", "factor_graph|linear", "smoother.node_interval_s"})
+    EXPECT_NE(errors.find(what), std::string::npos) << what << "\n" << errors;
+  SmootherOptions bad;
+  bad.node_interval_s = -1.0;
+  std::string why;
+  EXPECT_FALSE(bad.Validate(&why));
+  EXPECT_NE(why.find("node_interval_s"), std::string::npos);
+}
+
 TEST(SmootherOptions, DefaultsAreValidAndAnEmptySectionKeepsThem) {
   const SmootherOptions o = Load("{}");
   std::string why;

@@ -20,6 +20,16 @@ enum class SmootherProcessNoise {
 /// to 1e-6 (tested), the elimination several times faster (0.3 s against 1.5-2.1 s on an hour).
 enum class SmootherCovariance { kCeres, kElimination };
 
+/// Which problem the smoother solves (docs/math/factor_graph.md).
+enum class SmootherFormulation {
+  /// One linear error-state system along a free-inertial run, re-linearised by re-running it
+  /// (single shooting); exactly the Kalman filter's model, so it is the RTS cross-check.
+  kLinear,
+  /// A nonlinear factor graph: a navigation state per node, IMU preintegration factors between
+  /// nodes, one constant bias block (solvers/factor_graph_smoother.h).
+  kFactorGraph,
+};
+
 /// Robust loss on the whitened GNSS velocity residual (scale in sigmas of that residual).
 enum class SmootherRobustLoss { kNone, kHuber, kCauchy };
 
@@ -36,6 +46,14 @@ struct SmootherSolverOptions {
 };
 
 struct SmootherOptions {
+  SmootherFormulation formulation = SmootherFormulation::kLinear;
+  /// factor_graph: the shortest time between nodes; 0 = a node at every GNSS epoch. GNSS epochs
+  /// between nodes are factors on the preceding node through a partial preintegration.
+  double node_interval_s = 0.0;
+  /// factor_graph: GNSS position factors (horizontal and height) beside the velocity factors.
+  /// Without them the height still has a GNSS height factor (as the damped vertical channel).
+  bool use_gnss_position = false;
+
   // --- model (the same error model the Kalman filter uses, ins/error_model.h) ---
   ErrorModelKind model = ErrorModelKind::kFull;         ///< full | paper
   DriftProjection projection = DriftProjection::kFull;  ///< full | heading_only
