@@ -53,9 +53,53 @@ class NavRecorder : public InsObserver {
   TimeNs period_ns_, next_ns_, last_ns_;
 };
 
+// The factor graph's nodes: the mechanization with the final corrections, moved onto each
+// smoothed node state as it passes the node's time (the step between nodes is the IMU's own).
+class NodeFollower : public InsObserver {
+ public:
+  NodeFollower(const Flight& f, const std::vector<NavState>& nodes, std::vector<NavState>* out)
+      : rec_(f, nodes.front(), out), nodes_(nodes) {}
+  void OnImu(Strapdown& ins, const ImuSample& s) override {
+    bool moved = false;
+    NavState cur = ins.state();
+    while (next_ < nodes_.size() && nodes_[next_].t_ns <= s.t_ns) {
+      const NavState at = Interpolate(ins.previous_state(), cur, nodes_[next_].t_ns);
+      const NavState& node = nodes_[next_];
+      cur.q_n_b = (node.q_n_b * at.q_n_b.conjugate() * cur.q_n_b).normalized();
+      cur.v_n += node.v_n - at.v_n;
+      cur.lat_rad += node.lat_rad - at.lat_rad;
+      cur.lon_rad += node.lon_rad - at.lon_rad;
+      cur.h_m += node.h_m - at.h_m;
+      moved = true;
+      ++next_;
+    }
+    if (moved) ins.Reset(cur);
+    rec_.OnImu(ins, s);
+  }
+
+ private:
+  NavRecorder rec_;
+  const std::vector<NavState>& nodes_;
+  size_t next_ = 1;
+};
+
+std::vector<NavState> NodeTrajectory(const Flight& flight, const SmootherRun& run) {
+  std::vector<NavState> nav;
+  nav.reserve(static_cast<size_t>(flight.DurationS() * flight.ins.nav_rate_hz) + 2);
+  Flight f = flight;
+  f.initial = run.nodes.front();
+  Strapdown ins(f.initial);
+  ins.SetGyroDrift(run.drift_b);
+  ins.SetAccelBias(run.accel_bias_b);
+  NodeFollower follower(f, run.nodes, &nav);
+  RunInertial(f, ins, &follower);
+  return nav;
+}
+
 }  // namespace
 
 std::vector<NavState> RefinedTrajectory(const Flight& flight, const SmootherRun& run) {
+  if (!run.nodes.empty()) return NodeTrajectory(flight, run);
   const std::vector<SmoothedEpoch>& epochs = run.epochs;
   if (epochs.empty() || run.last_initial.size() < 5)
     throw std::invalid_argument("RefinedTrajectory: the smoother run holds no smoothed states");

@@ -10,6 +10,7 @@
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/ins/strapdown.h"
+#include "driftlab/solvers/factor_graph_smoother.h"
 #include "driftlab/solvers/smoother_factors.h"
 
 namespace driftlab::solvers {
@@ -68,6 +69,7 @@ SmootherPrior MakePrior(const SmootherOptions& o) {
 }
 
 SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
+  if (o.formulation == SmootherFormulation::kFactorGraph) return RunFactorGraphSmoother(flight, o);
   const auto t_start = Clock::now();
   std::string why;
   if (!o.Validate(&why)) throw InputError(flight.config_path, why);

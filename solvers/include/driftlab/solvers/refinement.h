@@ -22,6 +22,8 @@ std::vector<ImuSample> CorrectedImu(const Flight& flight, const Vec3& drift_b,
 ///   C_n_b <- Exp(Phi) C_n_b,   v_EN <- v_EN - dV,   (lat, lon) <- (lat, lon) - int dV dt
 /// (the error states hold no position: the position error is the integral of the velocity
 /// error from the initial position, taken as exact).
+/// With the factor graph (run.nodes set): the mechanization with the final corrections from the
+/// first node, moved onto each smoothed node state as it passes the node's time.
 std::vector<NavState> RefinedTrajectory(const Flight& flight, const SmootherRun& run);
 
 }  // namespace driftlab::solvers

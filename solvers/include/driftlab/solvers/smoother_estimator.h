@@ -46,6 +46,9 @@ struct SmootherRun {
   /// The same from the block elimination of J^T J (BatchSmoother::MarginalInformation).
   Eigen::MatrixXd covariance_c_elimination;
   DriftObservability observability;
+  /// formulation factor_graph: the smoothed navigation state at every node (the initial time
+  /// first); empty for the linear formulation.
+  std::vector<NavState> nodes;
   int iterations = 0;
   bool converged = false;
 };

@@ -1,0 +1,247 @@
+// The residuals of the factor-graph smoother (docs/math/factor_graph.md). Parameter blocks:
+//   q_n_b  (4, Eigen quaternion storage [x, y, z, w], ceres::EigenQuaternionManifold),
+//   v_n    (3, ENU, m/s),   pos (3, [lat rad, lon rad, h m]),
+//   bias   (6, [drift_b rad/s; accel_bias_b m/s^2], a ceres::SubsetManifold holds the parts
+//           that are not estimated).
+// Each residual is a functor with a templated operator() (differentiated by ceres::AutoDiff:
+// the preintegration's bias Jacobians are first-order constants, everything else is exact).
+#pragma once
+
+#include <ceres/autodiff_cost_function.h>
+#include <ceres/rotation.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "driftlab/solvers/imu_preintegration.h"
+
+namespace driftlab::solvers {
+
+inline constexpr int kBiasBlock = 6;  ///< [drift_b; accel_bias_b]
+/// Floor of the IMU factor's position sigma over intervals up to 1 s (x dt^2 beyond), m.
+inline constexpr double kPositionFloorM = 1e-3;
+
+/// One preintegrated interval with the navigation-frame quantities held constant over it
+/// (evaluated at the mean of its end nodes' current estimates): the rates w_in_n, the Coriolis rate
+/// 2 w_ie_n + w_en_n, gravity g_n, and the metres per radian of latitude and longitude.
+struct NavInterval {
+  ImuPreintegration pre;
+  Vec3 w_in_n = Vec3::Zero();
+  Vec3 w_cor_n = Vec3::Zero();
+  Vec3 g_n = Vec3::Zero();
+  double m_per_rad_lat = 1.0, m_per_rad_lon = 1.0;
+  Vec3 w_ib_b_end = Vec3::Zero();  ///< corrected body rate at the interval's end (lever arm)
+};
+
+/// The mechanization over one interval from node i (q_i, v_i) with the biases b:
+///   q_j  = Exp(-w_in dt) q_i dR Exp(J_R_d dd)
+///   dp_n = v_i dt + g dt^2 / 2 - w_cor x (2 v_i + v_j') dt^2 / 6 + C_i dP(b) - w_in x (C_i dP1(b))
+///   (v_j' = v_i + g dt + C_i dV(b), the end velocity without the Coriolis part)
+///   v_j  = v_i + g dt + C_i dV(b) - w_in x (C_i dV1(b)) - w_cor x dp_n
+/// (dd = drift - drift0, da = accel bias - bias0; dV(b) = dV + J_V_d dd + J_V_a da, ...).
+template <typename T>
+void PredictInterval(const NavInterval& m, const T* q_i, const T* v_i, const T* bias,
+                     Eigen::Quaternion<T>* q_j, Eigen::Matrix<T, 3, 1>* v_j,
+                     Eigen::Matrix<T, 3, 1>* dp_n) {
+  using V3 = Eigen::Matrix<T, 3, 1>;
+  const ImuPreintegration& p = m.pre;
+  const double dt = p.dt_s();
+  const V3 dd = Eigen::Map<const V3>(bias) - p.drift0_b().cast<T>();
+  const V3 da = Eigen::Map<const V3>(bias + 3) - p.bias0_b().cast<T>();
+  const Eigen::Quaternion<T> Q_i(q_i[3], q_i[0], q_i[1], q_i[2]);
+  const V3 rv = p.dR_ddrift().cast<T>() * dd;
+  T wxyz[4];
+  ceres::AngleAxisToQuaternion(rv.data(), wxyz);
+  const Eigen::Quaternion<T> dq_corr(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+  const Eigen::Quaterniond q_frame(Eigen::AngleAxisd(
+      m.w_in_n.norm() * dt, m.w_in_n.norm() > 0.0 ? Vec3(-m.w_in_n.normalized()) : Vec3::UnitZ()));
+  const Eigen::Quaterniond q_dR(p.dR());
+  *q_j = q_frame.cast<T>() * Q_i * q_dR.cast<T>() * dq_corr;
+  const V3 dV = p.dV().cast<T>() + p.dV_ddrift().cast<T>() * dd + p.dV_dbias().cast<T>() * da;
+  const V3 dV1 = p.dV1().cast<T>() + p.dV1_ddrift().cast<T>() * dd + p.dV1_dbias().cast<T>() * da;
+  const V3 dP = p.dP().cast<T>() + p.dP_ddrift().cast<T>() * dd + p.dP_dbias().cast<T>() * da;
+  const V3 dP1 = p.dP1().cast<T>() + p.dP1_ddrift().cast<T>() * dd + p.dP1_dbias().cast<T>() * da;
+  const Eigen::Map<const V3> v(v_i);
+  const V3 g = m.g_n.cast<T>(), w_in = m.w_in_n.cast<T>(), w_cor = m.w_cor_n.cast<T>();
+  // The Coriolis term's double integral with the velocity taken as linear over the interval,
+  // int int v = (2 v_i + v_j) dt^2 / 6, v_j here without its own Coriolis part.
+  const V3 v_nc = v + g * T(dt) + Q_i * dV;
+  *dp_n = v * T(dt) + g * T(0.5 * dt * dt) - w_cor.cross(T(2) * v + v_nc) * T(dt * dt / 6.0) +
+          Q_i * dP - w_in.cross(Q_i * dP1);
+  *v_j = v + g * T(dt) + Q_i * dV - w_in.cross(Q_i * dV1) - w_cor.cross(*dp_n);
+}
+
+/// Between consecutive nodes i, j:
+///   r = W [ 2 vec(q_pred^-1 q_j);  C_i^T (v_j - v_pred);  C_i^T (dp(pos_i, pos_j) - dp_n) ]
+/// dp(pos_i, pos_j) the metric ENU offset, W^T W the inverse of the preintegration covariance.
+class ImuFactor {
+ public:
+  ImuFactor(const NavInterval& m, const Eigen::Matrix<double, 9, 9>& sqrt_info)
+      : m_(m), sqrt_info_(sqrt_info) {}
+  template <typename T>
+  bool operator()(const T* q_i, const T* v_i, const T* pos_i, const T* q_j, const T* v_j,
+                  const T* pos_j, const T* bias, T* residual) const {
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    Eigen::Quaternion<T> q_pred;
+    V3 v_pred, dp_n;
+    PredictInterval(m_, q_i, v_i, bias, &q_pred, &v_pred, &dp_n);
+    const Eigen::Quaternion<T> Q_i(q_i[3], q_i[0], q_i[1], q_i[2]);
+    const Eigen::Quaternion<T> Q_j(q_j[3], q_j[0], q_j[1], q_j[2]);
+    Eigen::Quaternion<T> e = q_pred.conjugate() * Q_j;
+    Eigen::Matrix<T, 9, 1> r;
+    const T s = e.w() < T(0) ? T(-2) : T(2);
+    r.template head<3>() = s * e.vec();
+    r.template segment<3>(3) = Q_i.conjugate() * (Eigen::Map<const V3>(v_j) - v_pred);
+    V3 dp;
+    dp << (pos_j[1] - pos_i[1]) * T(m_.m_per_rad_lon), (pos_j[0] - pos_i[0]) * T(m_.m_per_rad_lat),
+        pos_j[2] - pos_i[2];
+    r.template tail<3>() = Q_i.conjugate() * (dp - dp_n);
+    Eigen::Map<Eigen::Matrix<T, 9, 1>> out(residual);
+    out = sqrt_info_.cast<T>() * r;
+    return true;
+  }
+  static ceres::CostFunction* Create(const NavInterval& m);
+
+ private:
+  const NavInterval m_;
+  const Eigen::Matrix<double, 9, 9> sqrt_info_;
+};
+
+/// GNSS velocity at its time of validity t_m, in the interval after node i (t_i <= t_m; the
+/// partial preintegration over (t_i, t_m] is empty when t_m = t_i), taken to the antenna:
+///   r = R^-1/2 ([v_m + C_m (w_nb_b x l)]_EN - v_gnss_EN),  w_nb_b = w_ib_b - C_m^T w_in_n
+/// parameter blocks (q_i, v_i, bias). Robust loss applied by the problem as today's.
+class GnssVelocityFactor {
+ public:
+  GnssVelocityFactor(const NavInterval& partial, const Vec3& lever_arm_b_m,
+                     const Eigen::Vector2d& v_en_mps, const Eigen::Matrix2d& sqrt_info)
+      : m_(partial), lever_b_(lever_arm_b_m), z_(v_en_mps), sqrt_info_(sqrt_info) {}
+  template <typename T>
+  bool operator()(const T* q_i, const T* v_i, const T* bias, T* residual) const {
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    Eigen::Quaternion<T> q_m;
+    V3 v_m, dp_n;
+    PredictInterval(m_, q_i, v_i, bias, &q_m, &v_m, &dp_n);
+    const V3 w_nb_b = m_.w_ib_b_end.cast<T>() - q_m.conjugate() * m_.w_in_n.cast<T>();
+    const V3 v_ant = v_m + q_m * w_nb_b.cross(lever_b_.cast<T>());
+    const Eigen::Matrix<T, 2, 1> r = v_ant.template head<2>() - z_.cast<T>();
+    Eigen::Map<Eigen::Matrix<T, 2, 1>> out(residual);
+    out = sqrt_info_.cast<T>() * r;
+    return true;
+  }
+  static ceres::CostFunction* Create(const NavInterval& partial, const Vec3& lever_arm_b_m,
+                                     const Eigen::Vector2d& v_en_mps, const Eigen::Matrix2d& R);
+
+ private:
+  const NavInterval m_;
+  const Vec3 lever_b_;
+  const Eigen::Vector2d z_;
+  const Eigen::Matrix2d sqrt_info_;
+};
+
+/// GNSS position of the antenna at a node: kRows = 3 (east, north, up) or 1 (height only):
+///   r = ([pos offset of the node from the fix in m] + C_n_b l) / sigma
+/// parameter blocks (q, pos).
+template <int kRows>
+class GnssPositionFactor {
+ public:
+  GnssPositionFactor(double lat_rad, double lon_rad, double h_m, double m_per_rad_lat,
+                     double m_per_rad_lon, const Vec3& lever_arm_b_m, double sigma_m)
+      : lat_(lat_rad),
+        lon_(lon_rad),
+        h_(h_m),
+        m_lat_(m_per_rad_lat),
+        m_lon_(m_per_rad_lon),
+        lever_b_(lever_arm_b_m),
+        w_(1.0 / sigma_m) {}
+  template <typename T>
+  bool operator()(const T* q, const T* pos, T* residual) const {
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    const Eigen::Quaternion<T> Q(q[3], q[0], q[1], q[2]);
+    const V3 l_n = Q * lever_b_.cast<T>();
+    if (kRows == 3) {
+      residual[0] = ((pos[1] - T(lon_)) * T(m_lon_) + l_n.x()) * T(w_);
+      residual[1] = ((pos[0] - T(lat_)) * T(m_lat_) + l_n.y()) * T(w_);
+      residual[2] = (pos[2] - T(h_) + l_n.z()) * T(w_);
+    } else {
+      residual[0] = (pos[2] - T(h_) + l_n.z()) * T(w_);
+    }
+    return true;
+  }
+  static ceres::CostFunction* Create(double lat_rad, double lon_rad, double h_m,
+                                     double m_per_rad_lat, double m_per_rad_lon,
+                                     const Vec3& lever_arm_b_m, double sigma_m) {
+    return new ceres::AutoDiffCostFunction<GnssPositionFactor, kRows, 4, 3>(new GnssPositionFactor(
+        lat_rad, lon_rad, h_m, m_per_rad_lat, m_per_rad_lon, lever_arm_b_m, sigma_m));
+  }
+
+ private:
+  const double lat_, lon_, h_, m_lat_, m_lon_;
+  const Vec3 lever_b_;
+  const double w_;
+};
+
+/// Prior on the first node from the flight model: attitude in the navigation frame,
+///   r = [Log(q q_prior^-1) / sigma_att;  (v - v_prior) / sigma_v;  metric offset / sigma_pos],
+/// sigma_att = [tilt, tilt, heading]; a weight 0 (sigma 0) leaves that row out of the cost.
+class NavPriorFactor {
+ public:
+  NavPriorFactor(const NavState& prior, const Vec3& w_att, double w_v, double w_pos,
+                 double m_per_rad_lat, double m_per_rad_lon)
+      : q_(prior.q_n_b),
+        v_(prior.v_n),
+        lat_(prior.lat_rad),
+        lon_(prior.lon_rad),
+        h_(prior.h_m),
+        w_att_(w_att),
+        w_v_(w_v),
+        w_pos_(w_pos),
+        m_lat_(m_per_rad_lat),
+        m_lon_(m_per_rad_lon) {}
+  template <typename T>
+  bool operator()(const T* q, const T* v, const T* pos, T* residual) const {
+    const Eigen::Quaternion<T> Q(q[3], q[0], q[1], q[2]);
+    const Eigen::Quaternion<T> e = Q * q_.conjugate().cast<T>();
+    const T s = e.w() < T(0) ? T(-2) : T(2);
+    for (int i = 0; i < 3; ++i) residual[i] = s * e.vec()(i) * T(w_att_(i));
+    for (int i = 0; i < 3; ++i) residual[3 + i] = (v[i] - T(v_(i))) * T(w_v_);
+    residual[6] = (pos[1] - T(lon_)) * T(m_lon_ * w_pos_);
+    residual[7] = (pos[0] - T(lat_)) * T(m_lat_ * w_pos_);
+    residual[8] = (pos[2] - T(h_)) * T(w_pos_);
+    return true;
+  }
+  static ceres::CostFunction* Create(const NavState& prior, const Vec3& sigma_att, double sigma_v,
+                                     double sigma_pos, double m_per_rad_lat, double m_per_rad_lon);
+
+ private:
+  const Quat q_;
+  const Vec3 v_;
+  const double lat_, lon_, h_;
+  const Vec3 w_att_;
+  const double w_v_, w_pos_, m_lat_, m_lon_;
+};
+
+/// Prior on the bias block: r_i = (b_i - mean_i) / sigma_i (sigma 0: no prior on b_i).
+class BiasPriorFactor {
+ public:
+  BiasPriorFactor(const Eigen::Matrix<double, kBiasBlock, 1>& mean,
+                  const Eigen::Matrix<double, kBiasBlock, 1>& weight)
+      : mean_(mean), w_(weight) {}
+  template <typename T>
+  bool operator()(const T* b, T* residual) const {
+    for (int i = 0; i < kBiasBlock; ++i) residual[i] = (b[i] - T(mean_(i))) * T(w_(i));
+    return true;
+  }
+  static ceres::CostFunction* Create(const Eigen::Matrix<double, kBiasBlock, 1>& mean,
+                                     const Eigen::Matrix<double, kBiasBlock, 1>& sigma);
+
+ private:
+  const Eigen::Matrix<double, kBiasBlock, 1> mean_, w_;
+};
+
+/// The navigation-frame constants of an interval from `a` to `b` (ENU, WGS-84), at the mean of
+/// their latitudes, heights and velocities (the rates' linear change over the interval, e.g. the
+/// transport rate in a turn, is then integrated to first order).
+void SetNavFrameRates(const NavState& a, const NavState& b, NavInterval* m);
+
+}  // namespace driftlab::solvers

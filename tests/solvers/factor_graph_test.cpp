@@ -1,0 +1,301 @@
+// The factor-graph smoother (smoother.formulation: factor_graph, issue 15): the preintegration
+// against the simulated truth and its bias Jacobians against re-integration; on the 60-minute
+// helicopter flight its agreement with the linear formulation (the exact RTS cross-check); and
+// the flights where the linear formulation struggles: a 3600 deg/h bias, MEMS-class drifts, 90
+// minutes straight and level with and without a heading prior.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "driftlab/core/units.h"
+#include "driftlab/sim/simulator.h"
+#include "driftlab/solvers/factor_graph_smoother.h"
+#include "driftlab/solvers/imu_preintegration.h"
+#include "driftlab/solvers/nav_factors.h"
+#include "driftlab/solvers/refinement.h"
+#include "driftlab/solvers/smoother_estimator.h"
+#include "test_util.h"
+
+namespace driftlab::solvers {
+namespace {
+
+constexpr double kToDegH = units::kRadPerSecToDegPerHour;
+
+double Figure(const DriftEstimate& e, const std::string& key) {
+  for (const auto& [k, v] : e.diagnostics.figures)
+    if (k == key) return v;
+  return kNaN;
+}
+
+void Print(const char* what, const SmootherRun& r, const Vec3& truth_b) {
+  const DriftEstimate& e = r.estimate;
+  const Vec3 d = e.drift_b * kToDegH, s = e.sigma_b * kToDegH,
+             err = (e.drift_b - truth_b) * kToDegH;
+  std::printf(
+      "%s: %d GN iteration(s)%s, %.1f s\n  drift [%.4f %.4f %.4f] deg/h, error [%.4f %.4f %.4f], "
+      "sigma [%.4f %.4f %.4f], error/sigma [%.2f %.2f %.2f]\n",
+      what, r.iterations, r.converged ? "" : " (NOT converged)", e.wall_s, d.x(), d.y(), d.z(),
+      err.x(), err.y(), err.z(), s.x(), s.y(), s.z(), err.x() / s.x(), err.y() / s.y(),
+      err.z() / s.z());
+  for (const auto& [k, v] : e.diagnostics.figures)
+    if (k.rfind("start_", 0) == 0 || k.rfind("pass_", 0) == 0 || k == "final_cost" ||
+        k == "residual_blocks" || k == "chi2_per_residual" || k == "gnss_mean_nis" ||
+        k == "nodes" || k.find("_s") == k.size() - 2)
+      std::printf("  %s %.6g\n", k.c_str(), v);
+}
+
+SmootherOptions FactorGraph(SmootherOptions o) {
+  o.formulation = SmootherFormulation::kFactorGraph;
+  return o;
+}
+
+/// Noise-free 10 minutes of the helicopter flight with a known drift: the truth at 10 Hz.
+sim::SimOutput NoiseFree() {
+  sim::Scenario sc = test::HeliScenario();
+  sc.profile.segments.resize(4);
+  sc.imu.rate_hz = 50;
+  sc.imu.arw_deg_per_sqrt_h = 0.0;
+  sc.imu.vrw_mps_per_sqrt_h = 0.0;
+  sc.imu.gyro_drift_deg_per_h = Vec3(5.0, -3.0, 8.0);
+  return sim::Simulate(sc, {});
+}
+
+/// The preintegration over (truth[i].t, truth[j].t] at the drift drift0_b.
+NavInterval Preintegrate(const sim::SimOutput& s, size_t i, size_t j, const Vec3& drift0_b) {
+  const std::vector<ImuIncrement> inc =
+      MakeImuIncrements(s.imu, s.initial.t_ns, drift0_b, Vec3::Zero());
+  NavInterval m;
+  m.pre = ImuPreintegration(drift0_b, Vec3::Zero());
+  SetNavFrameRates(s.truth[i], s.truth[j], &m);
+  for (size_t k = 0; k < s.imu.size(); ++k) {
+    if (s.imu[k].t_ns <= s.truth[i].t_ns || s.imu[k].t_ns > s.truth[j].t_ns) continue;
+    m.pre.Add(inc[k], 1.0, 1e-6, 1e-5);
+  }
+  return m;
+}
+
+TEST(ImuPreintegration, PredictsTheTruthOverOneSecondAndTenSeconds) {
+  const sim::SimOutput s = NoiseFree();
+  ASSERT_GT(s.truth.size(), 5000u);
+  for (const int steps : {10, 100}) {  // truth at 10 Hz: 1 s and 10 s intervals
+    double max_att = 0.0, max_v = 0.0, max_p = 0.0;
+    for (size_t i = 0; i + steps < s.truth.size(); i += 97) {
+      const size_t j = i + steps;
+      const NavInterval m = Preintegrate(s, i, j, s.drift_b);
+      Eigen::Matrix<double, 6, 1> bias;
+      bias << s.drift_b, Vec3::Zero();
+      const NavState& a = s.truth[i];
+      const NavState& b = s.truth[j];
+      const double q[4] = {a.q_n_b.x(), a.q_n_b.y(), a.q_n_b.z(), a.q_n_b.w()};
+      Eigen::Quaterniond q_j;
+      Vec3 v_j, dp_n;
+      PredictInterval(m, q, a.v_n.data(), bias.data(), &q_j, &v_j, &dp_n);
+      const Vec3 dp_true((b.lon_rad - a.lon_rad) * m.m_per_rad_lon,
+                         (b.lat_rad - a.lat_rad) * m.m_per_rad_lat, b.h_m - a.h_m);
+      max_att = std::max(max_att, (q_j.conjugate() * b.q_n_b).vec().norm() * 2.0);
+      max_v = std::max(max_v, (v_j - b.v_n).norm());
+      max_p = std::max(max_p, (dp_n - dp_true).norm());
+    }
+    std::printf("%d s intervals: max error attitude %.3g rad, velocity %.3g m/s, position %.3g m\n",
+                steps / 10, max_att, max_v, max_p);
+    // Against what one second of a navigation-grade IMU's noise does (ARW 0.005 deg/sqrt(h):
+    // 1.5e-6 rad; VRW 0.01 m/s/sqrt(h): 1.7e-4 m/s): the model's own error must stay below it.
+    const double scale = std::sqrt(steps / 10.0);
+    EXPECT_LT(max_att, 1.5e-6 * scale) << steps;
+    EXPECT_LT(max_v, 1.7e-4 * scale) << steps;
+    // Position: below the IMU factor's position floor (1 mm up to 1 s, x dt^2 beyond).
+    const double dt = steps / 10.0;
+    EXPECT_LT(max_p, kPositionFloorM * std::max(1.0, dt * dt)) << steps;
+  }
+}
+
+TEST(ImuPreintegration, BiasJacobiansMatchReintegration) {
+  const sim::SimOutput s = NoiseFree();
+  const size_t i = 2000, j = 2010;  // one second in a turn or straight, whichever it is
+  const Vec3 d0 = s.drift_b;
+  const NavInterval m = Preintegrate(s, i, j, d0);
+  const double h = 1e-4;  // rad/s: 20 deg/h
+  Mat3 JR, JV, JP, JV1, JP1;
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 e = Vec3::Unit(c) * h;
+    const NavInterval mp = Preintegrate(s, i, j, d0 + e), mm = Preintegrate(s, i, j, d0 - e);
+    JR.col(c) = (LogSO3(m.pre.dR().transpose() * mp.pre.dR()) -
+                 LogSO3(m.pre.dR().transpose() * mm.pre.dR())) /
+                (2 * h);
+    JV.col(c) = (mp.pre.dV() - mm.pre.dV()) / (2 * h);
+    JP.col(c) = (mp.pre.dP() - mm.pre.dP()) / (2 * h);
+    JV1.col(c) = (mp.pre.dV1() - mm.pre.dV1()) / (2 * h);
+    JP1.col(c) = (mp.pre.dP1() - mm.pre.dP1()) / (2 * h);
+  }
+  auto rel = [](const Mat3& a, const Mat3& b) { return (a - b).norm() / b.norm(); };
+  EXPECT_LT(rel(m.pre.dR_ddrift(), JR), 1e-3);
+  EXPECT_LT(rel(m.pre.dV_ddrift(), JV), 1e-3);
+  EXPECT_LT(rel(m.pre.dP_ddrift(), JP), 1e-3);
+  EXPECT_LT(rel(m.pre.dV1_ddrift(), JV1), 1e-3);
+  EXPECT_LT(rel(m.pre.dP1_ddrift(), JP1), 1e-3);
+}
+
+// --- whole flights ---
+
+struct FlightRun {
+  sim::SimOutput sim;
+  SmootherRun run;
+};
+
+TEST(FactorGraphSmoother, SixtyMinuteHeliAgreesWithLinearWithinAFifthSigma) {
+  sim::Scenario sc = test::HeliScenario();
+  sc.imu.rate_hz = 50;
+  const sim::SimOutput sim = sim::Simulate(sc, {});
+  const Flight flight = sim::ToFlight(sim);
+  SmootherOptions o = test::SmootherNoiseOf(sc);
+  o.prior_heading_sigma_deg = 0.5;
+  const SmootherRun lin = RunSmoother(flight, o);
+  const SmootherRun fg = RunSmoother(flight, FactorGraph(o));
+  Print("linear", lin, sim.drift_b);
+  Print("factor graph", fg, sim.drift_b);
+  ASSERT_TRUE(lin.converged);
+  ASSERT_TRUE(fg.converged);
+  for (const SmootherRun* r : {&lin, &fg}) {  // today's bounds (smoother_heli_test.cpp)
+    const Vec3 err = (r->estimate.drift_b - sim.drift_b) * kToDegH;
+    const Vec3 sigma = r->estimate.sigma_b * kToDegH;
+    EXPECT_LT(std::abs(err.x()), 0.05);
+    EXPECT_LT(std::abs(err.y()), 0.05);
+    EXPECT_LT(std::abs(err.z()), 0.2);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LT(std::abs(err(i)), 3.0 * sigma(i)) << "axis " << i;
+      EXPECT_GT(sigma(i), 0.002) << "axis " << i;
+      EXPECT_LT(sigma(i), 0.015) << "axis " << i;
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double diff = std::abs(fg.estimate.drift_b(i) - lin.estimate.drift_b(i));
+    EXPECT_LT(diff, 0.2 * lin.estimate.sigma_b(i)) << "axis " << i;
+    EXPECT_NEAR(fg.estimate.sigma_b(i) / lin.estimate.sigma_b(i), 1.0, 0.2) << "axis " << i;
+  }
+  EXPECT_LE(fg.iterations, 5);
+  // The refinement from the smoothed nodes follows the truth.
+  const std::vector<NavState> nav = RefinedTrajectory(flight, fg);
+  const test::NavErrors ne = test::MaxNavErrors(nav, sim.truth);
+  std::printf("refined: max horizontal %.2f m, attitude %.4f deg\n", ne.max_pos_m,
+              units::RadToDeg(ne.max_att_rad));
+  EXPECT_LT(ne.max_pos_m, 5.0);
+  EXPECT_LT(units::RadToDeg(ne.max_att_rad), 0.05);
+}
+
+TEST(FactorGraphSmoother, ConvergesOnAOneDegreePerSecondBias) {
+  sim::Scenario sc = test::TwentyMinuteHeli(5.0);
+  sc.imu.gyro_drift_deg_per_h = Vec3(0.0, 0.0, 3600.0);
+  sc.imu.arw_deg_per_sqrt_h = 0.3;  // a MEMS unit
+  sc.imu.vrw_mps_per_sqrt_h = 0.3;
+  sc.gnss.sigma_v_mps = 0.1;
+  const sim::SimOutput sim = sim::Simulate(sc, {});
+  Flight flight = sim::ToFlight(sim);
+  // The flight model of a raw, uncalibrated gyro: turn-on biases up to a few thousand deg/h.
+  flight.model.drift_sigma_deg_per_h = 3600.0;
+  SmootherOptions o = test::SmootherNoiseOf(sc);
+  const SmootherRun fg = RunSmoother(flight, FactorGraph(o));
+  Print("3600 deg/h, factor graph", fg, sim.drift_b);
+  ASSERT_TRUE(fg.converged);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(std::abs(fg.estimate.drift_b(i) - sim.drift_b(i)), 2.0 * fg.estimate.sigma_b(i))
+        << "axis " << i;
+  }
+}
+
+// The same flight with a flight model that expects a calibrated gyro (10 deg/h): the Kalman
+// start is far off, and the graph must either still find the bias or say it did not: never a
+// local minimum reported as an estimate.
+TEST(FactorGraphSmoother, AFarStartOnAOneDegreePerSecondBiasIsNeverAWrongEstimate) {
+  sim::Scenario sc = test::TwentyMinuteHeli(5.0);
+  sc.imu.gyro_drift_deg_per_h = Vec3(0.0, 0.0, 3600.0);
+  sc.imu.arw_deg_per_sqrt_h = 0.3;
+  sc.imu.vrw_mps_per_sqrt_h = 0.3;
+  sc.gnss.sigma_v_mps = 0.1;
+  const sim::SimOutput sim = sim::Simulate(sc, {});
+  Flight flight = sim::ToFlight(sim);
+  flight.model.drift_sigma_deg_per_h = 10.0;
+  const SmootherRun fg = RunSmoother(flight, FactorGraph(test::SmootherNoiseOf(sc)));
+  Print("3600 deg/h from a 10 deg/h flight model, factor graph", fg, sim.drift_b);
+  if (fg.converged) {
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LT(std::abs(fg.estimate.drift_b(i) - sim.drift_b(i)), 3.0 * fg.estimate.sigma_b(i))
+          << "axis " << i;
+    }
+  } else {
+    EXPECT_FALSE(fg.estimate.drift_b.allFinite());
+  }
+}
+
+TEST(FactorGraphSmoother, MemsFlightInAtMostFiveIterations) {
+  sim::Scenario sc = test::TwentyMinuteHeli(5.0);
+  sc.imu.gyro_drift_deg_per_h = Vec3(40.0, -25.0, 15.0);
+  sc.imu.arw_deg_per_sqrt_h = 0.3;
+  sc.imu.vrw_mps_per_sqrt_h = 0.3;
+  sc.gnss.sigma_v_mps = 0.1;
+  const sim::SimOutput sim = sim::Simulate(sc, {});
+  const SmootherRun fg = RunSmoother(sim::ToFlight(sim), FactorGraph(test::SmootherNoiseOf(sc)));
+  Print("MEMS, factor graph", fg, sim.drift_b);
+  ASSERT_TRUE(fg.converged);
+  EXPECT_LE(fg.iterations, 5);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(std::abs(fg.estimate.drift_b(i) - sim.drift_b(i)), 2.0 * fg.estimate.sigma_b(i))
+        << "axis " << i;
+  }
+}
+
+class FactorGraphStraight : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sim::Scenario sc = test::HeliScenario();
+    sc.imu.rate_hz = 50;
+    sc.gnss.rate_hz = 2;
+    sc.profile = test::StraightProfile(5400.0, sc.profile.speed_mps);
+    sim_ = new sim::SimOutput(sim::Simulate(sc, {}));
+    const Flight flight = sim::ToFlight(*sim_);
+    SmootherOptions o = test::SmootherNoiseOf(sc);
+    o.prior_heading_sigma_deg = 0.5;
+    with_ = new SmootherRun(RunSmoother(flight, FactorGraph(o)));
+    linear_ = new SmootherRun(RunSmoother(flight, o));
+    o.prior_heading_sigma_deg = 180.0;
+    without_ = new SmootherRun(RunSmoother(flight, FactorGraph(o)));
+    Print("90 min straight, heading prior 0.5 deg, factor graph", *with_, sim_->drift_b);
+    Print("90 min straight, heading prior 0.5 deg, linear", *linear_, sim_->drift_b);
+    Print("90 min straight, no heading prior, factor graph", *without_, sim_->drift_b);
+  }
+  static void TearDownTestSuite() {
+    delete sim_;
+    delete with_;
+    delete linear_;
+    delete without_;
+  }
+  static sim::SimOutput* sim_;
+  static SmootherRun *with_, *linear_, *without_;
+};
+sim::SimOutput* FactorGraphStraight::sim_ = nullptr;
+SmootherRun* FactorGraphStraight::with_ = nullptr;
+SmootherRun* FactorGraphStraight::linear_ = nullptr;
+SmootherRun* FactorGraphStraight::without_ = nullptr;
+
+TEST_F(FactorGraphStraight, WithAHeadingPriorConvergesWithinThreeSigma) {
+  ASSERT_TRUE(with_->converged);
+  const DriftEstimate& e = with_->estimate;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_LT(std::abs(e.drift_b(i) - sim_->drift_b(i)), 3.0 * e.sigma_b(i)) << "axis " << i;
+  std::printf("sigma factor graph / linear: x %.2f y %.2f z %.2f\n",
+              e.sigma_b.x() / linear_->estimate.sigma_b.x(),
+              e.sigma_b.y() / linear_->estimate.sigma_b.y(),
+              e.sigma_b.z() / linear_->estimate.sigma_b.z());
+}
+
+TEST_F(FactorGraphStraight, WithoutAHeadingPriorEndsAndNamesTheUndeterminedDirection) {
+  // The iteration ends (no stall at max_iterations), and the report says what is left open.
+  EXPECT_LT(Figure(without_->estimate, "preintegration_passes"), 10.0);
+  const DriftObservability& obs = without_->observability;
+  std::printf("%s", without_->estimate.summary.c_str());
+  EXPECT_NE(obs.directions[2].status, DriftDirection::Status::kWell);
+  EXPECT_NE(without_->estimate.summary.find("Weakest direction"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace driftlab::solvers
