@@ -39,6 +39,8 @@ void AddBenchCommand(CLI::App& app) {
         std::string(DRIFTLAB_SOURCE_DIR) + "/configs/scenarios/heli_moscow_60min.yaml";
     double hours = 1.0;
     std::vector<std::string> methods = {"kalman", "kalman_rts", "compensation", "smoother"};
+    std::string formulation;        // empty: the smoother's default
+    double node_interval_s = -1.0;  // < 0: the smoother's default
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--scenario", args->scenario, "scenario YAML (repeated to fill --hours)")
@@ -47,6 +49,11 @@ void AddBenchCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.05, 24.0));
   cmd->add_option("--methods", args->methods, "methods to time")->delimiter(',');
+  cmd->add_option("--smoother-formulation", args->formulation,
+                  "smoother.formulation for the smoother (default: the smoother's default)")
+      ->check(CLI::IsMember({"linear", "factor_graph"}));
+  cmd->add_option("--smoother-node-interval", args->node_interval_s,
+                  "smoother.node_interval_s for the factor graph (default: the smoother's)");
   cmd->callback([args]() {
     sim::Scenario sc = io::LoadScenario(args->scenario);
     // Repeat the profile's segments until the flight is long enough, then cut the last leg.
@@ -71,6 +78,10 @@ void AddBenchCommand(CLI::App& app) {
     setup.flight = sim::ToFlight(sim);
     setup.kalman = io::KalmanOptionsFor(setup.flight.model);
     setup.smoother = io::SmootherOptionsFor(setup.flight.model);
+    if (args->formulation == "linear") setup.smoother.formulation = SmootherFormulation::kLinear;
+    if (args->formulation == "factor_graph")
+      setup.smoother.formulation = SmootherFormulation::kFactorGraph;
+    if (args->node_interval_s >= 0.0) setup.smoother.node_interval_s = args->node_interval_s;
     Flight& flight = setup.flight;
     const double hours = flight.DurationS() / 3600.0;
 
@@ -110,7 +121,8 @@ void AddBenchCommand(CLI::App& app) {
       std::string parts;
       for (const auto& [key, value] : d.diagnostics.figures) {
         static const std::set<std::string> kStages = {
-            "iterations", "linearize_s", "build_s", "solve_s", "covariance_s", "information_s"};
+            "iterations",   "linearize_s",   "build_s",      "solve_s",
+            "covariance_s", "information_s", "initialise_s", "nodes"};
         if (!kStages.count(key)) continue;
         char part[64];
         std::snprintf(part, sizeof part, "%s%s %.3g", parts.empty() ? "" : ", ", key.c_str(),
