@@ -427,24 +427,6 @@ class Graph {
     if ((sigma_b.array() > 0.0).any())
       problem_->AddResidualBlock(BiasPriorFactor::Create(Vec6::Zero(), sigma_b), nullptr, b_);
 
-    // IMU factors between consecutive nodes.
-    size_t k = 0;
-    longest_s_ = 0.0;
-    std::vector<size_t> cursor(n, 0);  // the record that holds each node's time
-    for (size_t i = 0; i + 1 < n; ++i) {
-      cursor[i] = k;
-      NavInterval m;
-      m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
-      SetNavFrameRates(states[i], states[i + 1], &m);
-      integ.Integrate(nodes_[i].t_ns, nodes_[i + 1].t_ns, &k, &m);
-      longest_s_ = std::max(longest_s_, m.pre.dt_s());
-      problem_->AddResidualBlock(ImuFactor::Create(m), nullptr, &q_[4 * i], &v_[3 * i], &p_[3 * i],
-                                 &q_[4 * (i + 1)], &v_[3 * (i + 1)], &p_[3 * (i + 1)], b_);
-    }
-    cursor[n - 1] = k;
-
-    // GNSS: velocity at every epoch (on its node, or through a partial interval), and height
-    // (or position) at the GNSS nodes.
     const Vec3& lever = flight_.model.lever_arm_b_m;
     auto add_velocity = [&](size_t node, size_t g, const NavInterval& m) {
       const GnssSample& s = flight_.gnss[g];
@@ -453,6 +435,37 @@ class Graph {
       problem_->AddResidualBlock(f, loss_.get(), &q_[4 * node], &v_[3 * node], b_);
       gnss_factors_.push_back({node, g, f});
     };
+
+    // IMU factors between consecutive nodes; the GNSS epochs between two nodes are velocity
+    // factors on the first through the running preintegration at their time (one pass, O(N)).
+    size_t k = 0, oi = 0;
+    longest_s_ = 0.0;
+    for (size_t i = 0; i + 1 < n; ++i) {
+      NavInterval m;
+      m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
+      SetNavFrameRates(states[i], states[i + 1], &m);
+      TimeNs t_a = nodes_[i].t_ns;
+      for (; oi < offsets_.size() && offsets_[oi].node == i; ++oi) {
+        const TimeNs t_m = flight_.gnss[offsets_[oi].gnss].t_ns;
+        integ.Integrate(t_a, t_m, &k, &m);
+        add_velocity(i, offsets_[oi].gnss, m);
+        t_a = t_m;
+      }
+      integ.Integrate(t_a, nodes_[i + 1].t_ns, &k, &m);
+      longest_s_ = std::max(longest_s_, m.pre.dt_s());
+      problem_->AddResidualBlock(ImuFactor::Create(m), nullptr, &q_[4 * i], &v_[3 * i], &p_[3 * i],
+                                 &q_[4 * (i + 1)], &v_[3 * (i + 1)], &p_[3 * (i + 1)], b_);
+    }
+    // GNSS epochs after the last node.
+    for (; oi < offsets_.size(); ++oi) {
+      NavInterval m;
+      m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
+      SetNavFrameRates(states[n - 1], states[n - 1], &m);
+      integ.Integrate(nodes_[n - 1].t_ns, flight_.gnss[offsets_[oi].gnss].t_ns, &k, &m);
+      add_velocity(n - 1, offsets_[oi].gnss, m);
+    }
+
+    // GNSS velocity and height (or position) at the GNSS nodes.
     for (size_t i = 0; i < n; ++i) {
       if (nodes_[i].gnss < 0) continue;
       const size_t g = static_cast<size_t>(nodes_[i].gnss);
@@ -473,14 +486,6 @@ class Graph {
                                           m.m_per_rad_lon, lever, s.sigma_pos_m),
             nullptr, &q_[4 * i], &p_[3 * i]);
       }
-    }
-    for (const OffsetMeasurement& om : offsets_) {
-      NavInterval m;
-      m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
-      SetNavFrameRates(states[om.node], states[om.node], &m);
-      size_t kk = cursor[om.node];
-      integ.Integrate(nodes_[om.node].t_ns, flight_.gnss[om.gnss].t_ns, &kk, &m);
-      add_velocity(om.node, om.gnss, m);
     }
   }
 
@@ -563,6 +568,7 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   std::string ceres_message;
   for (int pass = 1; pass <= o.max_iterations; ++pass) {
     t0 = Clock::now();
+    graph.reset();  // one graph in memory at a time
     graph = std::make_unique<Graph>(flight, o, nodes, offsets, states, bias);
     build_s += Seconds(t0);
     t0 = Clock::now();

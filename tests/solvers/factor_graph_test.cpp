@@ -174,6 +174,19 @@ TEST(FactorGraphSmoother, SixtyMinuteHeliAgreesWithLinearWithinAFifthSigma) {
     EXPECT_NEAR(fg.estimate.sigma_b(i) / lin.estimate.sigma_b(i), 1.0, 0.2) << "axis " << i;
   }
   EXPECT_LE(fg.iterations, 5);
+  // Nodes once a second, the nine GNSS epochs between them on the preceding node: the same.
+  SmootherOptions o1 = FactorGraph(o);
+  o1.node_interval_s = 1.0;
+  const SmootherRun fg1 = RunSmoother(flight, o1);
+  Print("factor graph, a node a second", fg1, sim.drift_b);
+  ASSERT_TRUE(fg1.converged);
+  EXPECT_EQ(Figure(fg1.estimate, "nodes"), 3601.0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(std::abs(fg1.estimate.drift_b(i) - lin.estimate.drift_b(i)),
+              0.2 * lin.estimate.sigma_b(i))
+        << "axis " << i;
+    EXPECT_NEAR(fg1.estimate.sigma_b(i) / lin.estimate.sigma_b(i), 1.0, 0.2) << "axis " << i;
+  }
   // The refinement from the smoothed nodes follows the truth.
   const std::vector<NavState> nav = RefinedTrajectory(flight, fg);
   const test::NavErrors ne = test::MaxNavErrors(nav, sim.truth);
