@@ -105,14 +105,14 @@ class Integrator {
         break;
       }
     }
-    m->w_ib_b_end = inc_[last].w_ib_b;
+    m->w_ib_b_end = inc_[last].w_ib_b();
   }
   /// The corrected body rate at t (the record that holds it).
   Vec3 RateAt(TimeNs t) const {
     const auto it = std::lower_bound(f_.imu.begin(), f_.imu.end(), t,
                                      [](const ImuSample& s, TimeNs x) { return s.t_ns < x; });
     const size_t k = std::min<size_t>(it - f_.imu.begin(), inc_.size() - 1);
-    return inc_[k].w_ib_b;
+    return inc_[k].w_ib_b();
   }
 
  private:

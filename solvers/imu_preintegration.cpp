@@ -10,7 +10,8 @@ void ImuPreintegration::Add(const ImuIncrement& inc, double share, double arw_ra
   if (!(dt > 0.0)) return;
   const Vec3 phi = inc.phi_b * share;
   const Vec3 u = inc.u_b * share;
-  const Mat3 du_dd = inc.du_ddrift * share;
+  // d(0.5 dtheta x dvel) / d drift over this share of the record (u ~ dvel to first order).
+  const Mat3 du_dd = 0.5 * dt * Skew(inc.u_b);
   Mat3 Jr;
   const Mat3 E = ExpSO3(phi, &Jr);
   const double tau_mid = dt_s_ + 0.5 * dt;
@@ -73,9 +74,6 @@ std::vector<ImuIncrement> MakeImuIncrements(const std::vector<ImuSample>& imu, T
       inc.phi_b += prev_dtheta.cross(dtheta) / 12.0;
       inc.u_b += (prev_dtheta.cross(dvel) + prev_dvel.cross(dtheta)) / 12.0;
     }
-    // d(0.5 dtheta x dvel) / d drift with dtheta = raw - drift dt.
-    inc.du_ddrift = 0.5 * dt * Skew(dvel);
-    inc.w_ib_b = dt > 0.0 ? Vec3(dtheta / dt) : Vec3::Zero();
     prev_dtheta = dtheta;
     prev_dvel = dvel;
     have_prev = true;

@@ -290,7 +290,8 @@ SmootherRun* FactorGraphStraight::with_ = nullptr;
 SmootherRun* FactorGraphStraight::linear_ = nullptr;
 SmootherRun* FactorGraphStraight::without_ = nullptr;
 
-TEST_F(FactorGraphStraight, WithAHeadingPriorConvergesWithinThreeSigma) {
+// One test: the fixture's three solves of 90 minutes run once.
+TEST_F(FactorGraphStraight, ConvergesWithAndWithoutAHeadingPriorAndNamesTheOpenDirection) {
   ASSERT_TRUE(with_->converged);
   const DriftEstimate& e = with_->estimate;
   for (int i = 0; i < 3; ++i)
@@ -299,9 +300,10 @@ TEST_F(FactorGraphStraight, WithAHeadingPriorConvergesWithinThreeSigma) {
               e.sigma_b.x() / linear_->estimate.sigma_b.x(),
               e.sigma_b.y() / linear_->estimate.sigma_b.y(),
               e.sigma_b.z() / linear_->estimate.sigma_b.z());
-}
+  // The same model as the linear formulation: the same sigmas (the RTS cross-check's).
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(e.sigma_b(i) / linear_->estimate.sigma_b(i), 1.0, 0.3) << "axis " << i;
 
-TEST_F(FactorGraphStraight, WithoutAHeadingPriorEndsAndNamesTheUndeterminedDirection) {
   // The iteration ends (no stall at max_iterations), and the report says what is left open.
   EXPECT_LT(Figure(without_->estimate, "preintegration_passes"), 10.0);
   const DriftObservability& obs = without_->observability;

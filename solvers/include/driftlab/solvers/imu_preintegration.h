@@ -22,14 +22,15 @@
 namespace driftlab::solvers {
 
 /// One IMU record ready for preintegration: the corrected rotation vector and velocity increment
-/// at the linearisation point and their Jacobians in the drift (the accelerometer bias enters
-/// u as -dt I).
+/// at the linearisation point (56 bytes: a 10-hour flight at 100 Hz holds 3.6 million). Their
+/// Jacobians in the drift are -dt I and 0.5 dt [u x] (the rotation compensation 0.5 dtheta x
+/// dvel, to first order); the accelerometer bias enters u as -dt I.
 struct ImuIncrement {
   double dt_s = 0.0;
   Vec3 phi_b = Vec3::Zero();  ///< rad (coning included)
   Vec3 u_b = Vec3::Zero();    ///< m/s (sculling and rotation compensation included)
-  Mat3 du_ddrift = Mat3::Zero();
-  Vec3 w_ib_b = Vec3::Zero();  ///< corrected body rate, rad/s
+  /// Corrected body rate, rad/s.
+  Vec3 w_ib_b() const { return dt_s > 0.0 ? Vec3(phi_b / dt_s) : Vec3::Zero(); }
 };
 
 class ImuPreintegration {
