@@ -313,6 +313,21 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
       ++diag.rejected;
     diag.innovations.push_back(s);
   }
+  // A fit that down-weights most of the GNSS epochs has left the data: the iteration diverged
+  // (a large bias the single shooting could not follow), and its drift is no estimate.
+  const long offered = diag.updates + diag.rejected;
+  if (robust && offered > 0 && diag.rejected > offered / 2) {
+    diag.notes.push_back(
+        Fmt("The fit down-weights %ld of %ld GNSS epochs (robust loss): it has "
+            "left the data (diverged), no estimate. The drift it stopped at "
+            "was %.0f / %.0f / %.0f deg/h.",
+            diag.rejected, offered, units::RadPerSecToDegPerHour(est.drift_b.x()),
+            units::RadPerSecToDegPerHour(est.drift_b.y()),
+            units::RadPerSecToDegPerHour(est.drift_b.z())));
+    est.drift_b = est.sigma_b = Vec3::Constant(kNaN);
+    run.converged = false;
+    diag.figures.emplace_back("diverged", 1.0);
+  }
 
   // --- history: the constant estimate, at most once a second ---
   DriftHistorySample h;
