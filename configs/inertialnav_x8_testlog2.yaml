@@ -8,7 +8,7 @@
 name: inertialnav_x8_testlog2
 imu: {file: ../datasets/inertialnav-x8-testlog2/imu.csv, format: inertialnav_x8, axes: frd,
       grade: mems}   # MEMS-class unit (docs/flight_model.md): priors for every method
-gnss: {file: ../datasets/inertialnav-x8-testlog2/gps.csv, format: inertialnav_x8, latency_s: 0.0, sigma_v_mps: 0.3}
+gnss: {file: ../datasets/inertialnav-x8-testlog2/gps.csv, format: inertialnav_x8, latency_s: auto, sigma_v_mps: 0.3}   # about 0.26 s (summary.json gnss)
 initial: {t_s: 30.0, lat_deg: -37.95968870, lon_deg: 144.76481090, h_m: 16.366,
           v_enu_mps: [-0.021, 0.007, -0.136],
           roll_deg: 0.62, pitch_deg: 4.48, heading_deg: 199.07,

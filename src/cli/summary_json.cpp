@@ -66,7 +66,7 @@ Json ModelJson(const FlightModel& m) {
 Json GnssJson(const Flight& f) {
   Json j;
   j["latency_s"] = f.gnss_latency_s;
-  j["latency_sigma_s"] = f.gnss_latency_source == "auto" ? Json(f.gnss_latency_sigma_s) : Json();
+  if (f.gnss_latency_source == "auto") j["latency_sigma_s"] = f.gnss_latency_sigma_s;
   j["latency_source"] = f.gnss_latency_source;
   j["epochs"] = f.gnss.size();
   return j;

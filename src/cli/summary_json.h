@@ -20,7 +20,7 @@ Json StatsJson(const VelocityErrorStats& s);
 /// effective value a method used, where it came from (grade, imu, initial, gnss, a method's
 /// section, default).
 Json ModelJson(const FlightModel& m);
-/// The flight's GNSS latency (declared or estimated, with its sigma) and epoch count.
+/// The flight's GNSS latency (declared, or estimated with its sigma) and epoch count.
 Json GnssJson(const Flight& flight);
 /// The stationary segments the methods see.
 Json StationaryJson(const Flight& flight);
