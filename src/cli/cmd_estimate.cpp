@@ -41,8 +41,8 @@ void AddEstimateCommand(CLI::App& app) {
     summary["flight"] = flight.name;
     summary["duration_s"] = flight.DurationS();
     summary["model"] = ModelJson(flight.model);
-  summary["gnss"] = GnssJson(flight);
-  summary["stationary"] = StationaryJson(flight);
+    summary["gnss"] = GnssJson(flight);
+    summary["stationary"] = StationaryJson(flight);
     Json jm;
     for (const std::string& m : methods) {
       auto est = MakeEstimator(m, setup);

@@ -55,8 +55,8 @@ void AddRefineCommand(CLI::App& app) {
     summary["flight"] = flight.name;
     summary["duration_s"] = flight.DurationS();
     summary["model"] = ModelJson(flight.model);
-  summary["gnss"] = GnssJson(flight);
-  summary["stationary"] = StationaryJson(flight);
+    summary["gnss"] = GnssJson(flight);
+    summary["stationary"] = StationaryJson(flight);
     Json jm;
     jm["smoother"] = EstimateJson(run.estimate, flight);
     summary["methods"] = jm;
