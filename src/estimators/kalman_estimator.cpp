@@ -20,6 +20,9 @@ std::string Fmt(const char* fmt, Args... args) {
   return buf;
 }
 
+/// A final drift beyond this many prior sigmas is a diverged filter, not an estimate.
+constexpr double kDivergedPriorSigmas = 5.0;
+
 }  // namespace
 
 DriftEstimate KalmanEstimator::Run(const Flight& flight) {
@@ -57,6 +60,16 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   // The filter estimates every axis: a NaN here is an overflow, never "not estimated".
   const std::string failure = NumericalFailure(e, /*every_axis=*/true);
   if (!failure.empty()) throw std::runtime_error(name() + ": " + failure);
+  // A filter that left its own prior far behind, or gated most of the GNSS, diverged: what it
+  // ends with is no estimate (issue 14: never a diverged number).
+  const double prior_rad_s = units::DegPerHourToRadPerSec(o.drift_sigma_deg_per_h);
+  std::string diverged;
+  if (e.drift_b.cwiseAbs().maxCoeff() > kDivergedPriorSigmas * prior_rad_s)
+    diverged = Fmt("a drift of %.0f deg/h, more than %.0f times the prior sigma of %.0f deg/h",
+                   e.drift_b.cwiseAbs().maxCoeff() * units::kRadPerSecToDegPerHour,
+                   kDivergedPriorSigmas, o.drift_sigma_deg_per_h);
+  else if (tr.gnss_epochs >= 10 && tr.rejected > tr.gnss_epochs / 2)
+    diverged = Fmt("%ld of %ld GNSS epochs rejected by the gate", tr.rejected, tr.gnss_epochs);
 
   EstimatorDiagnostics& dg = e.diagnostics;
   dg.gnss_epochs = tr.gnss_epochs;
@@ -142,6 +155,16 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
         "kalman_rts: RTS-smoothed history; with constant drifts it is flat at the final "
         "filtered value");
 
+  if (!diverged.empty()) {
+    const Vec3 d = e.drift_b * units::kRadPerSecToDegPerHour;
+    dg.notes.push_back(
+        Fmt("The filter diverged (%s): no estimate. It ended at %.0f / %.0f / %.0f "
+            "deg/h.",
+            diverged.c_str(), d.x(), d.y(), d.z()));
+    dg.figures.push_back({"diverged", 1.0});
+    e.drift_b = e.sigma_b = Vec3::Constant(kNaN);
+    for (DriftHistorySample& h : e.history) h.drift_b = h.sigma_b = Vec3::Constant(kNaN);
+  }
   const Vec3 dh = e.drift_b * units::kRadPerSecToDegPerHour;
   const Vec3 sh = e.sigma_b * units::kRadPerSecToDegPerHour;
   e.summary = std::string(closed ? "closed-loop" : "open-loop") + " Kalman filter" +
@@ -153,6 +176,7 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
               Fmt("transient (within 2 sigma of final): x %.0f s, y %.0f s, z %.0f s", settle_s.x(),
                   settle_s.y(), settle_s.z()) +
               Fmt("; mean NIS %.2f (2 expected)", nis_mean);
+  if (!diverged.empty()) e.summary += "\nDIVERGED (" + diverged + "): no estimate";
   e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return e;
 }

@@ -3,9 +3,9 @@
 // within 2 sigma of the truth with sigmas at the ARW floor ARW/sqrt(T) (0.52 deg/h for 20
 // minutes; within 1.5x of it on x and y), and over 20 seeds its errors match its sigmas (average
 // NEES inside the 95 % band). Without the flight model it claimed 0.02-0.04 deg/h.
-// The Kalman filter is not asserted here: on this turn-heavy flight (15 deg/s turns all along)
-// the closed loop diverges from the mems-grade prior (errors of 1e6 deg/h; issue 12's note),
-// while on a flight with a long straight leg it is within 2 sigma.
+// The Kalman filter (accelerometer-bias states on, the mems grade's default) is within 3 sigma
+// on seeds 2 and 3; on seed 1 of this turn-heavy flight (15 deg/s turns all along) the closed
+// loop diverges from the mems-grade prior (errors of 1e6 deg/h) and must say so: no estimate.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +15,7 @@
 
 #include "cli_util.h"
 #include "driftlab/core/units.h"
+#include "driftlab/estimators/kalman_estimator.h"
 #include "driftlab/io/flight_loader.h"
 #include "driftlab/io/simulation_files.h"
 #include "driftlab/sim/simulator.h"
@@ -129,5 +130,37 @@ TEST(MemsFlightModel, NeesOfTwentySeedsIsInsideTheBandForTheSmoother) {
   EXPECT_LT(nees_smoother, 83.30);
 }
 
+}  // namespace
+}  // namespace driftlab
+
+namespace driftlab {
+namespace {
+TEST(MemsFlightModel, TheKalmanFilterIsWithinThreeSigmaOrSaysItDiverged) {
+  // From the mems-grade prior (5000 deg/h) on this turn-heavy flight the closed loop diverges on
+  // some seeds (seed 1: errors of 1e6 deg/h): it must then say so and give no number.
+  const sim::Scenario sc = MemsTwentyMinutes();
+  int estimates = 0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    test::TempDir dir("mems_kalman_" + std::to_string(seed));
+    const io::FlightSetup s = MemsFlight(sc, static_cast<std::uint64_t>(seed), dir, true);
+    EXPECT_TRUE(s.kalman.accel_bias_states);  // the mems grade's default
+    const DriftEstimate k = KalmanEstimator(s.kalman, false).Run(s.flight);
+    const Vec3 e = (k.drift_b - *s.flight.truth_drift_b) * units::kRadPerSecToDegPerHour;
+    const Vec3 sg = k.sigma_b * units::kRadPerSecToDegPerHour;
+    std::printf("kalman seed %d: error [%.3f %.3f %.3f] sigma [%.3f %.3f %.3f] deg/h\n", seed,
+                e.x(), e.y(), e.z(), sg.x(), sg.y(), sg.z());
+    if (!k.drift_b.allFinite()) {
+      EXPECT_TRUE(k.drift_b.array().isNaN().all());
+      bool said = false;
+      for (const std::string& n : k.diagnostics.notes) said |= n.find("The filter diverged") == 0;
+      EXPECT_TRUE(said);
+      continue;
+    }
+    ++estimates;
+    for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(e(i)), 3.0 * sg(i)) << "axis " << i;
+  }
+  EXPECT_GE(estimates, 2);
+}
 }  // namespace
 }  // namespace driftlab

@@ -1,0 +1,75 @@
+// The restored raw Thor log (issue 13): the forward gyro's bias is about -4140 deg/h (the
+// stationary frames before the EKF starts and after landing). Each method finds it, or says it
+// cannot; none reports a diverged number.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "driftlab/core/units.h"
+#include "driftlab/estimators/kalman_estimator.h"
+#include "driftlab/estimators/static_estimator.h"
+#include "driftlab/io/flight_loader.h"
+#include "driftlab/solvers/smoother_estimator.h"
+#include "test_util.h"
+
+namespace driftlab {
+namespace {
+
+constexpr double kForwardBiasDegH = -4140.0;  // body y (nose) in RFU
+
+double DegH(double x) { return x * units::kRadPerSecToDegPerHour; }
+
+TEST(ThorRaw, KalmanFindsTheForwardBiasWithASigmaThatCoversItsError) {
+  const io::FlightSetup s = io::LoadFlightSetup(test::SourcePath("configs/umn_thor_flight75.yaml"));
+  const DriftEstimate k = KalmanEstimator(s.kalman, false).Run(s.flight);
+  const double y = DegH(k.drift_b.y()), sy = DegH(k.sigma_b.y());
+  std::printf("kalman forward %.1f +/- %.1f deg/h\n", y, sy);
+  EXPECT_NEAR(y, kForwardBiasDegH, 50.0);
+  // The reference itself is known to about 25 deg/h (README of the dataset).
+  EXPECT_LT(std::abs(y - kForwardBiasDegH), 3.0 * std::hypot(sy, 25.0));
+}
+
+TEST(ThorRaw, StaticAfterLandingFindsItAndTheMotorRunningSegmentsAreFlagged) {
+  const io::FlightSetup s = io::LoadFlightSetup(test::SourcePath("configs/umn_thor_flight75.yaml"));
+  const DriftEstimate e = StaticEstimator().Run(s.flight);
+  double last_y = kNaN, last_sy = kNaN, segments = 0;
+  for (const auto& [key, value] : e.diagnostics.figures) {
+    if (key == "segments") segments = value;
+  }
+  ASSERT_GE(segments, 2);
+  const std::string p = "segment_" + std::to_string(static_cast<int>(segments)) + "_";
+  for (const auto& [key, value] : e.diagnostics.figures) {
+    if (key == p + "drift_y_deg_per_h") last_y = value;
+    if (key == p + "sigma_y_deg_per_h") last_sy = value;
+  }
+  std::printf("static after landing %.1f +/- %.1f, combined %.1f +/- %.1f deg/h\n", last_y, last_sy,
+              DegH(e.drift_b.y()), DegH(e.sigma_b.y()));
+  EXPECT_NEAR(last_y, kForwardBiasDegH, 50.0);
+  EXPECT_LT(std::abs(last_y - kForwardBiasDegH), 2.0 * last_sy + 25.0);
+  // With the motor running on the ground the gyro reads 80-140 deg/h more: the segments disagree,
+  // and the combined sigma carries it.
+  bool flagged = false;
+  for (const std::string& n : e.diagnostics.notes)
+    flagged |= n.find("warning: axis y: the stationary segments disagree") != std::string::npos;
+  EXPECT_TRUE(flagged);
+  EXPECT_LT(std::abs(DegH(e.drift_b.y()) - kForwardBiasDegH), 2.0 * DegH(e.sigma_b.y()));
+}
+
+TEST(ThorRaw, TheSmootherFindsItOrGivesNoEstimateNeverADivergedOne) {
+  const io::FlightSetup s = io::LoadFlightSetup(test::SourcePath("configs/umn_thor_flight75.yaml"));
+  const DriftEstimate e = solvers::SmootherEstimator(s.smoother).Run(s.flight);
+  const double y = DegH(e.drift_b.y());
+  std::printf("smoother forward %.1f deg/h\n", y);
+  if (std::isnan(y)) {
+    bool said = false;
+    for (const std::string& n : e.diagnostics.notes)
+      said |= n.find("no estimate") != std::string::npos;
+    EXPECT_TRUE(said);
+  } else {
+    EXPECT_NEAR(y, kForwardBiasDegH, 50.0);
+  }
+}
+
+}  // namespace
+}  // namespace driftlab
