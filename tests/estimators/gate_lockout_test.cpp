@@ -105,7 +105,14 @@ TEST(GateLockout, LetsTheClosedLoopFilterRecoverFromAHeadingErrorOutsideItsPrior
     EXPECT_LT(std::abs(err_recovered(i)), 0.05) << i;
     EXPECT_LT(std::abs(err_recovered(i)), 3.0 * sig(i)) << i;
   }
-  EXPECT_GT(std::abs(err_locked.z()), 10.0 * locked.estimate.sigma_b.z() * to_deg_h);
+  // Locked out, the filter gated most epochs and its z drift was off by tens of sigma: it
+  // reports no estimate, and why.
+  EXPECT_TRUE(locked.estimate.drift_b.array().isNaN().all());
+  bool diverged = false;
+  for (const std::string& n : locked.estimate.diagnostics.notes)
+    diverged |=
+        n.find("The filter diverged") == 0 && n.find("rejected by the gate") != std::string::npos;
+  EXPECT_TRUE(diverged);
   EXPECT_GT(recovered.estimate.diagnostics.figures.size(), 0u);
   bool reported = false;
   for (const auto& [key, value] : recovered.estimate.diagnostics.figures)
