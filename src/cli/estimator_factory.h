@@ -14,8 +14,8 @@ namespace driftlab::cli {
 /// Method names accepted on the command line, in report order (harness MethodNames()).
 const std::vector<std::string>& KnownMethods();
 
-/// One estimator by name (kalman, kalman_rts, compensation, smoother, static) with its options from the
-/// flight file; throws InputError for an unknown name.
+/// One estimator by name (kalman, kalman_rts, compensation, smoother, static) with its options from
+/// the flight file; throws InputError for an unknown name.
 std::unique_ptr<DriftEstimator> MakeEstimator(const std::string& method,
                                               const io::FlightSetup& setup);
 

@@ -78,7 +78,7 @@ struct Flight {
   std::optional<Vec3> truth_drift_b;  ///< rad/s
   NavState initial;
   double gnss_latency_s = 0.0;
-  double gnss_latency_sigma_s = 0.0;            ///< of an estimated latency (0: declared)
+  double gnss_latency_sigma_s = 0.0;             ///< of an estimated latency (0: declared)
   std::string gnss_latency_source = "declared";  ///< declared | auto | auto (not determined...)
   InsOptions ins;
   StationaryOptions stationary;
