@@ -318,10 +318,11 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   const long offered = diag.updates + diag.rejected;
   if (robust && offered > 0 && diag.rejected > offered / 2) {
     diag.notes.push_back(
-        Fmt("The fit down-weights %ld of %ld GNSS epochs (robust loss): it has "
+        Fmt("The fit down-weights %.0f of %.0f GNSS epochs (robust loss): it has "
             "left the data (diverged), no estimate. The drift it stopped at "
             "was %.0f / %.0f / %.0f deg/h.",
-            diag.rejected, offered, units::RadPerSecToDegPerHour(est.drift_b.x()),
+            static_cast<double>(diag.rejected), static_cast<double>(offered),
+            units::RadPerSecToDegPerHour(est.drift_b.x()),
             units::RadPerSecToDegPerHour(est.drift_b.y()),
             units::RadPerSecToDegPerHour(est.drift_b.z())));
     est.drift_b = est.sigma_b = Vec3::Constant(kNaN);
