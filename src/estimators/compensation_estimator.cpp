@@ -126,7 +126,7 @@ class CompensationLoop : public InsObserver {
     gap_ns_ = SecondsToNs(std::min(gap_s_, 1e9));
     settle_ns_ = SecondsToNs(o_.settle_s);
     history_period_ns_ = std::max<TimeNs>(1, SecondsToNs(1.0 / o_.history_rate_hz));
-    t_prev_ns_ = flight.initial.t_ns;
+    t_prev_ns_ = t0_ns_ = flight.initial.t_ns;
     t_last_gnss_ns_ = flight.initial.t_ns;
     next_history_ns_ = flight.initial.t_ns;
     out_->history.reserve(static_cast<size_t>(flight.DurationS() * o_.history_rate_hz) + 2);
@@ -199,6 +199,11 @@ class CompensationLoop : public InsObserver {
     if (g.t_ns - t_closed_ns_ >= settle_ns_) {
       sum_b_ += d_b;
       ++n_usable_;
+      // How a heading error Phi_U enters this sample: Omega cos(lat) Phi_U on the east-channel
+      // rate feedback, i.e. P^T e_E per radian (see HeadingErrorSigma).
+      const Eigen::Vector2d u = (P.transpose() * Vec3::UnitX()).head<2>();
+      sum_u_ += u;
+      sum_tu_ += DtSeconds(t0_ns_, g.t_ns) * u;
       batches_.Add(g.t_ns, d_b);
       dv_sq_sum_ += dv.squaredNorm();
     }
@@ -214,6 +219,7 @@ class CompensationLoop : public InsObserver {
     DriftEstimate& e = *out_;
     EstimatorDiagnostics& d = e.diagnostics;
     const Eigen::Vector2d se = batches_.StandardError();
+    const Eigen::Vector2d heading_se = HeadingErrorSigma(flight);
     if (n_usable_ > 0) {
       const Eigen::Vector2d m = sum_b_ / static_cast<double>(n_usable_);
       e.drift_b = Vec3(m.x(), m.y(), kNaN);
@@ -243,6 +249,10 @@ class CompensationLoop : public InsObserver {
         {"batch_s", o_.batch_s},
         {"usable_dv_rms_mps",
          n_usable_ > 0 ? std::sqrt(dv_sq_sum_ / static_cast<double>(n_usable_)) : kNaN},
+        {"noise_sigma_x_deg_per_h", se.x() * units::kRadPerSecToDegPerHour},
+        {"noise_sigma_y_deg_per_h", se.y() * units::kRadPerSecToDegPerHour},
+        {"heading_sigma_x_deg_per_h", heading_se.x() * units::kRadPerSecToDegPerHour},
+        {"heading_sigma_y_deg_per_h", heading_se.y() * units::kRadPerSecToDegPerHour},
     };
     d.notes.push_back(
         "z drift: not observed by the horizontal Schuler loop (reported as NaN, not 0)");
@@ -252,11 +262,17 @@ class CompensationLoop : public InsObserver {
     char lat_buf[160];
     std::snprintf(lat_buf, sizeof lat_buf, "%.3f deg/h per degree at %.2f deg latitude", per_deg,
                   units::RadToDeg(flight.initial.lat_rad));
-    d.notes.push_back("sigma: batch-means standard error over " +
-                      std::to_string(batches_.num_batches()) + " batches of " + Fmt(o_.batch_s) +
-                      " s; it covers the noise of the loop output, not a heading error Phi_U, "
-                      "which biases the east-channel rate feedback by Omega cos(lat) Phi_U (" +
-                      lat_buf + ")");
+    d.notes.push_back(
+        "sigma: the batch-means standard error over " + std::to_string(batches_.num_batches()) +
+        " batches of " + Fmt(o_.batch_s) +
+        " s (the noise of the loop output). Not in it: the bias a heading error Phi_U puts on "
+        "the east-channel rate feedback, Omega cos(lat) Phi_U (" +
+        lat_buf +
+        "); heading_sigma_x/y_deg_per_h give its 1-sigma from the flight model (initial heading "
+        "sigma " +
+        Fmt(flight.model.heading_sigma_deg) + " deg growing with a z drift of sigma " +
+        Fmt(flight.model.drift_sigma_deg_per_h) +
+        " deg/h, which the loop cannot see), and the verdict says when it dominates");
     if (n_usable_ == 0)
       d.notes.push_back("no usable epochs (all in manoeuvres, outages or settling): no estimate");
     else if (batches_.num_batches() < 2)
@@ -288,6 +304,20 @@ class CompensationLoop : public InsObserver {
     char b[32];
     std::snprintf(b, sizeof b, "%g", x);
     return b;
+  }
+
+  /// The 1-sigma of the drift estimate's bias from the heading error, per body axis x, y.
+  /// Phi_U(t) = Phi_U0 + w_z t, with Phi_U0 and the z drift w_z independent, zero-mean, of the
+  /// flight model's sigmas. The estimate averages Omega cos(lat) Phi_U(t_k) u_k over the usable
+  /// epochs (u_k = P^T e_E), so its bias is Omega cos(lat) (Phi_U0 mean(u) + w_z mean(t u)).
+  Eigen::Vector2d HeadingErrorSigma(const Flight& flight) const {
+    if (n_usable_ == 0) return Eigen::Vector2d::Constant(kNaN);
+    const double n = static_cast<double>(n_usable_);
+    const double g = earth::kOmegaIe * std::cos(flight.initial.lat_rad);
+    const double s_psi = flight.model.heading_sigma_deg * units::kDegToRad;
+    const double s_wz = flight.model.drift_sigma_deg_per_h * units::kDegPerHourToRadPerSec;
+    const Eigen::Vector2d a = sum_u_ / n, b = sum_tu_ / n;
+    return (g * (s_psi * s_psi * a.cwiseAbs2() + s_wz * s_wz * b.cwiseAbs2()).cwiseSqrt());
   }
 
   void Open(Strapdown& ins) {
@@ -361,7 +391,9 @@ class CompensationLoop : public InsObserver {
   Ewma<2> hold_raw_b_;  // body-frame estimate, until there is a running mean
   Ewma<2> hold_f_n_;    // f_c, E and N
   Eigen::Vector2d sum_b_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d sum_u_ = Eigen::Vector2d::Zero(), sum_tu_ = Eigen::Vector2d::Zero();
   long n_usable_ = 0;
+  TimeNs t0_ns_ = 0;
   double dv_sq_sum_ = 0.0;
 };
 
