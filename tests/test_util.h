@@ -110,6 +110,35 @@ Options LoadOptionsSection(const std::string& yaml, const char* section,
 }
 
 /// Smoother options whose process noise is the scenario's own IMU noise (ARW, VRW).
+/// A MEMS-class flight (issue 12): drifts 40 / -25 / 15 deg/h, VRW 0.3 m/s/sqrt(h), 50 Hz IMU,
+/// 5 Hz GNSS at 0.1 m/s, 30 m/s with 15 deg/s turns (180 and -270 deg) every 40 s.
+inline sim::Scenario MemsScenario(double duration_s, double arw_deg_per_sqrt_h) {
+  sim::Scenario sc = HeliScenario();
+  sc.imu.rate_hz = 50.0;
+  sc.imu.gyro_drift_deg_per_h = Vec3(40.0, -25.0, 15.0);
+  sc.imu.arw_deg_per_sqrt_h = arw_deg_per_sqrt_h;
+  sc.imu.vrw_mps_per_sqrt_h = 0.3;
+  sc.gnss.rate_hz = 5.0;
+  sc.gnss.sigma_v_mps = 0.1;
+  sc.profile.speed_mps = 30.0;
+  sc.profile.segments.clear();
+  auto seg = [](sim::Segment::Type t, double a, double b) {
+    sim::Segment s;
+    s.type = t;
+    if (t == sim::Segment::Type::kStraight) s.duration_s = a;
+    if (t == sim::Segment::Type::kTurn) s.angle_deg = a, s.rate_deg_s = b;
+    return s;
+  };
+  using T = sim::Segment::Type;
+  while (sc.profile.DurationS() < duration_s - 130.0) {
+    for (const sim::Segment& s : {seg(T::kStraight, 40, 0), seg(T::kTurn, 180, 15),
+                                  seg(T::kStraight, 40, 0), seg(T::kTurn, -270, 15)})
+      sc.profile.segments.push_back(s);
+  }
+  sc.profile.segments.push_back(seg(T::kStraight, duration_s - sc.profile.DurationS(), 0));
+  return sc;
+}
+
 inline SmootherOptions SmootherNoiseOf(const sim::Scenario& sc) {
   SmootherOptions o;
   o.arw_deg_per_sqrt_h = sc.imu.arw_deg_per_sqrt_h;

@@ -28,32 +28,7 @@ namespace {
 constexpr double kDurationS = 1200.0;
 constexpr double kArwDegPerSqrtH = 0.3;
 
-sim::Scenario MemsTwentyMinutes() {
-  sim::Scenario sc = test::HeliScenario();
-  sc.imu.rate_hz = 50.0;
-  sc.imu.gyro_drift_deg_per_h = Vec3(40.0, -25.0, 15.0);
-  sc.imu.arw_deg_per_sqrt_h = kArwDegPerSqrtH;
-  sc.imu.vrw_mps_per_sqrt_h = 0.3;
-  sc.gnss.rate_hz = 5.0;
-  sc.gnss.sigma_v_mps = 0.1;
-  sc.profile.speed_mps = 30.0;
-  sc.profile.segments.clear();
-  auto seg = [](sim::Segment::Type t, double a, double b) {
-    sim::Segment s;
-    s.type = t;
-    if (t == sim::Segment::Type::kStraight) s.duration_s = a;
-    if (t == sim::Segment::Type::kTurn) s.angle_deg = a, s.rate_deg_s = b;
-    return s;
-  };
-  using T = sim::Segment::Type;
-  while (sc.profile.DurationS() < kDurationS - 130.0) {
-    for (const sim::Segment& s : {seg(T::kStraight, 40, 0), seg(T::kTurn, 180, 15),
-                                  seg(T::kStraight, 40, 0), seg(T::kTurn, -270, 15)})
-      sc.profile.segments.push_back(s);
-  }
-  sc.profile.segments.push_back(seg(T::kStraight, kDurationS - sc.profile.DurationS(), 0));
-  return sc;
-}
+sim::Scenario MemsTwentyMinutes() { return test::MemsScenario(kDurationS, kArwDegPerSqrtH); }
 
 /// The simulated flight through its files, with the flight file saying only the grade and the
 /// two noise densities (what a user of a MEMS unit would write).
