@@ -7,7 +7,8 @@ Reads DIR/summary.json, DIR/drift_<method>.csv, DIR/velocity_error.csv (and
 DIR/onboard_gyro_bias.csv when present) and writes, like the paper's figures:
   drift_<method>.png     drift history per axis with its 1-sigma band and the truth (figs. 1, 3)
   velocity_<method>.png  East and North velocity error before/after the correction (figs. 2, 4)
-  report.html            the table and every figure on one page
+  heldout.png            held-out GNSS validation: the prediction error over each withheld coast
+  report.html            the table, the verdicts, the held-out score and every figure on one page
 """
 import html
 import json
@@ -99,6 +100,57 @@ def velocity_figure(out_dir, method, ve):
     return name
 
 
+def heldout_figure(out_dir, rows):
+    """Horizontal prediction error |INS - GNSS| over the withheld coasts, one line per row."""
+    h = read_csv(os.path.join(out_dir, "heldout.csv"))
+    t = h["t_s"] / 60.0
+    fig, ax = plt.subplots(1, 1, figsize=(9, 4))
+    for name in rows:
+        e, n = h.get("dv_e_%s_mps" % name), h.get("dv_n_%s_mps" % name)
+        if e is None or n is None:
+            continue
+        err = np.hypot(e, n)
+        # One line per coast: break the line between blocks.
+        block = h["block"]
+        err = np.where(np.concatenate(([False], np.diff(block) != 0)), np.nan, err)
+        ax.semilogy(t, err, lw=1, label=name)
+    ax.set_xlabel("time [min]")
+    ax.set_ylabel("|dV| horizontal [m/s]")
+    ax.set_title("Held-out GNSS: prediction error over each withheld 30-s coast (re-aligned from training epochs)",
+                 fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "heldout.png"), dpi=90)
+    plt.close(fig)
+    return "heldout.png"
+
+
+def heldout_html(s, out_dir):
+    v = s.get("validation") or {}
+    if v.get("method") != "heldout":
+        skipped = v.get("skipped")
+        return "<p>Held-out GNSS validation skipped: %s</p>" % html.escape(skipped) if skipped else ""
+    rows = v["heldout"]
+    png = heldout_figure(out_dir, list(rows.keys()))
+    trs = []
+    for name, r in rows.items():
+        p = r["paired_vs_best"]
+        judged = "best" if p["best"] == name else (
+            "significantly worse (t = %s)" % fmt(p["t"], "%.1f") if p["significantly_worse"]
+            else "not significantly worse (t = %s)" % fmt(p["t"], "%.1f"))
+        trs.append("<tr><th>%s</th><td>%s</td><td>%s</td><td>%s</td>%s<td style='text-align:left'>%s</td></tr>" % (
+            html.escape(name), fmt(r["rms_e_mps"], "%.3f"), fmt(r["rms_n_mps"], "%.3f"), fmt(r["rms_h_mps"], "%.3f"),
+            "".join("<td>%s</td>" % fmt(x, "%.3g") for x in r["jackknife_sigma_deg_per_h"]), judged))
+    return """<h2>Held-out GNSS validation</h2>
+<p>%d blocks of %.0f s after a %.0f-s burn-in, in %d interleaved folds: each method ran on the training epochs of
+each fold, and its drift is scored by how well the re-aligned inertial system predicts the withheld GNSS velocity
+over each coast (lower is better). The fold spread is the jackknife standard deviation of the drift.</p>
+<table><tr><th>row</th><th>RMS E [m/s]</th><th>RMS N [m/s]</th><th>RMS horizontal [m/s]</th>
+<th>fold spread x</th><th>y</th><th>z [deg/h]</th><th>against the best</th></tr>%s</table>
+<img src="%s" alt="held-out coasts">""" % (v["blocks"], v["block_s"], v["burn_in_s"], v["folds"], "\n".join(trs), png)
+
+
 def main(out_dir):
     with open(os.path.join(out_dir, "summary.json")) as f:
         s = json.load(f)
@@ -118,7 +170,8 @@ def main(out_dir):
         a = s["velocity_error"]["after"][m]
         err = r.get("error_deg_per_h")
         rows.append(
-            "<tr><th>%s</th>%s%s%s<td>%s / %s</td><td>%s / %s</td><td>%s</td><td>%.2f</td></tr>"
+            "<tr><th>%s</th>%s%s%s<td>%s / %s</td><td>%s / %s</td><td>%s</td><td>%.2f</td>"
+            "<td style='text-align:left'>%s</td></tr>"
             % (html.escape(m),
                "".join("<td>%s</td>" % fmt(v) for v in r["drift_deg_per_h"]),
                "".join("<td>%s</td>" % fmt(v) for v in r["sigma_deg_per_h"]),
@@ -126,7 +179,9 @@ def main(out_dir):
                fmt(a["rms_e_mps"], "%.3f"), fmt(a["rms_n_mps"], "%.3f"),
                fmt(before["rms_e_mps"] / a["rms_e_mps"] if a["rms_e_mps"] else None, "%.1fx"),
                fmt(before["rms_n_mps"] / a["rms_n_mps"] if a["rms_n_mps"] else None, "%.1fx"),
-               fmt(r.get("transient_s"), "%.0f s"), r.get("wall_s", 0.0)))
+               fmt(r.get("transient_s"), "%.0f s"), r.get("wall_s", 0.0),
+               "<b>%s</b>%s" % (html.escape(r.get("verdict", "")), "".join(
+                   "<br>" + html.escape(w) for w in r.get("verdict_reasons", [])))))
     err_head = "<th colspan=3>error vs truth [deg/h]</th>" if truth else ""
     err_sub = "<th>x</th><th>y</th><th>z</th>" if truth else ""
     notes = []
@@ -155,16 +210,17 @@ North %(bn).3f m/s (max %(me).3f / %(mn).3f m/s). Each method's final estimate i
 gyros and the free-inertial SINS re-run.</p>%(truth)s%(onboard)s
 <table><tr><th rowspan=2>method</th><th colspan=3>drift [deg/h]</th><th colspan=3>1-sigma [deg/h]</th>%(eh)s
 <th rowspan=2>RMS dV E / N after [m/s]</th><th rowspan=2>reduction E / N</th><th rowspan=2>transient</th>
-<th rowspan=2>wall [s]</th></tr>
+<th rowspan=2>wall [s]</th><th rowspan=2>verdict</th></tr>
 <tr><th>x</th><th>y</th><th>z</th><th>x</th><th>y</th><th>z</th>%(es)s</tr>
 %(rows)s</table>
+%(heldout)s
 <ul>%(notes)s</ul>
 %(figs)s
 </body></html>
 """ % dict(flight=html.escape(s["flight"]), duration=s["duration_s"], be=before["rms_e_mps"],
            bn=before["rms_n_mps"], me=before["max_e_mps"], mn=before["max_n_mps"], truth=truth_html,
            onboard=onboard_html, eh=err_head, es=err_sub, rows="\n".join(rows), notes="".join(notes),
-           figs=figs)
+           figs=figs, heldout=heldout_html(s, out_dir))
     with open(os.path.join(out_dir, "report.html"), "w") as f:
         f.write(page)
 

@@ -21,6 +21,7 @@ void AddCompareCommand(CLI::App& app) {
     std::string flight, out;
     std::vector<std::string> methods;
     bool no_figures = false;
+    bool strict = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("FLIGHT", args->flight, "flight YAML")->required()->check(CLI::ExistingFile);
@@ -30,6 +31,8 @@ void AddCompareCommand(CLI::App& app) {
                   "kalman,compensation,smoother)")
       ->delimiter(',');
   cmd->add_flag("--no-figures", args->no_figures, "skip the PNG figures and report.html");
+  cmd->add_flag("--strict", args->strict,
+                "exit 3 when any method's verdict is not ok (the results are written anyway)");
   cmd->callback([args]() {
     if (!args->methods.empty()) CheckMethodList(args->methods, "--methods");
     io::FlightSetup setup = io::LoadFlightSetup(args->flight);
@@ -45,6 +48,13 @@ void AddCompareCommand(CLI::App& app) {
         "results in %s/ (summary.json, report.html, drift_<method>.csv, "
         "velocity_error.csv, *.png, config.yaml)\n",
         args->out.c_str());
+    if (args->strict && out.not_ok > 0) {
+      std::string names;
+      for (const std::string& m : out.not_ok_methods) names += (names.empty() ? "" : ", ") + m;
+      std::fprintf(stderr, "driftlab: --strict: %d method(s) not ok: %s (exit 3)\n", out.not_ok,
+                   names.c_str());
+      throw StrictFailure();
+    }
   });
 }
 

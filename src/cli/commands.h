@@ -15,4 +15,8 @@ void AddMergeCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddRefineCommand(CLI::App& app);
 
+/// Thrown after the results are written when `compare --strict` finds a verdict that is not
+/// ok: main() exits 3 without a further message.
+struct StrictFailure {};
+
 }  // namespace driftlab::cli

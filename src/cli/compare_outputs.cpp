@@ -60,6 +60,79 @@ void WriteVelocityErrors(const std::string& path, const ComparisonResult& r) {
   w.Close();
 }
 
+/// The prediction errors of every held-out row at the withheld epochs (NaN-free rows only):
+/// t_s, fold, block, then dv_e/dv_n per row.
+void WriteHeldOut(const std::string& path, const HeldOutValidation& v, const Flight& flight) {
+  io::TextWriter w(path);
+  std::string head = "t_s,fold,block";
+  for (const HeldOutRow& r : v.rows) head += ",dv_e_" + r.name + "_mps,dv_n_" + r.name + "_mps";
+  w.Line(head);
+  // Every row scores the same withheld epochs (a failed fold leaves its rows empty there).
+  std::vector<size_t> next(v.rows.size(), 0);
+  for (size_t k = 0; k < flight.gnss.size(); ++k) {
+    if (v.plan.fold_of_epoch[k] < 0) continue;
+    const TimeNs t = flight.gnss[k].t_ns;
+    std::string line = Num(NsToSeconds(t), "%.3f") + "," + std::to_string(v.plan.fold_of_epoch[k]) +
+                       "," + std::to_string(v.plan.block_of_epoch[k]);
+    bool any = false;
+    for (size_t i = 0; i < v.rows.size(); ++i) {
+      const auto& e = v.rows[i].errors;
+      while (next[i] < e.size() && e[next[i]].t_ns < t) ++next[i];
+      if (next[i] < e.size() && e[next[i]].t_ns == t) {
+        line += "," + Num(e[next[i]].dv_e_mps, "%.4f") + "," + Num(e[next[i]].dv_n_mps, "%.4f");
+        any = true;
+      } else {
+        line += ",,";
+      }
+    }
+    if (any) w.Line(line);
+  }
+  w.Close();
+}
+
+Json HeldOutJson(const HeldOutValidation& v) {
+  Json j;
+  if (!v.ran) {
+    j["method"] = nullptr;
+    if (!v.skipped.empty()) j["skipped"] = v.skipped;
+    return j;
+  }
+  j["method"] = "heldout";
+  j["block_s"] = v.options.block_s;
+  j["folds"] = v.options.folds;
+  j["burn_in_s"] = v.options.burn_in_s;
+  j["blocks"] = v.plan.blocks;
+  Json rows = Json::object();
+  for (const HeldOutRow& r : v.rows) {
+    Json rj;
+    rj["rms_e_mps"] = Number(r.rms_e_mps);
+    rj["rms_n_mps"] = Number(r.rms_n_mps);
+    rj["rms_h_mps"] = Number(r.rms_h_mps);
+    rj["epochs"] = r.epochs;
+    rj["jackknife_sigma_deg_per_h"] = DegPerHour(r.jackknife_sigma_b);
+    Json folds = Json::array();
+    for (size_t f = 0; f < r.drift_per_fold_b.size(); ++f)
+      folds.push_back(r.fold_failure.size() > f && !r.fold_failure[f].empty()
+                          ? Json(nullptr)
+                          : DegPerHour(r.drift_per_fold_b[f]));
+    rj["fold_drift_deg_per_h"] = folds;
+    Json failures = Json::array();
+    for (const std::string& f : r.fold_failure)
+      if (!f.empty()) failures.push_back(f);
+    if (!failures.empty()) rj["fold_failures"] = failures;
+    const PairedComparison& p = r.paired;
+    rj["paired_vs_best"] = {{"best", p.best},
+                            {"blocks", p.blocks},
+                            {"mean_log_mse_ratio", Number(p.mean_log_mse_ratio)},
+                            {"se_log_mse_ratio", Number(p.se_log_mse_ratio)},
+                            {"t", Number(p.t)},
+                            {"significantly_worse", p.significantly_worse}};
+    rows[r.name] = rj;
+  }
+  j["heldout"] = rows;
+  return j;
+}
+
 void WriteOnboardBias(const std::string& path, const OnboardGyroBias& ob, TimeNs t0, TimeNs t1) {
   io::TextWriter w(path);
   w.Line("t_s,bias_x_deg_per_h,bias_y_deg_per_h,bias_z_deg_per_h");
@@ -77,6 +150,12 @@ void WriteEffectiveConfig(const std::string& path, const io::FlightSetup& setup)
   YAML::Node compare = n["compare"];
   compare["methods"] = setup.compare.methods;
   compare["transient_band_deg_per_h"] = setup.compare.transient_band_deg_per_h;
+  compare["validation"] = setup.compare.validation == ValidationMode::kHeldOut ? "heldout"
+                          : setup.compare.validation == ValidationMode::kNone  ? "none"
+                                                                               : "auto";
+  compare["heldout_block_s"] = setup.compare.heldout_block_s;
+  compare["heldout_folds"] = setup.compare.heldout_folds;
+  compare["heldout_burn_in_s"] = setup.compare.heldout_burn_in_s;
   YAML::Node ins = n["ins"];
   ins["vertical"] = flight.ins.vertical == VerticalMode::kDamped ? "damped" : "free";
   ins["vertical_time_constant_s"] = flight.ins.vertical_time_constant_s;
@@ -154,7 +233,9 @@ CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::st
     for (const std::string& w : flight.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     for (const std::string& n : flight.model.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
   }
-  const ComparisonResult r = RunComparison(flight, estimators, setup.compare, fn);
+  CompareOptions options = setup.compare;
+  options.heldout_alignment = setup.kalman;  // re-alignment with the flight's own filter
+  const ComparisonResult r = RunComparison(flight, estimators, options, fn);
 
   CompareOutputs out;
   Json& j = out.summary;
@@ -169,6 +250,10 @@ CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::st
     const std::string& name = m.estimate.method;
     Json mj = EstimateJson(m.estimate, flight);
     mj["transient_s"] = std::isfinite(m.transient_s) ? Json(m.transient_s) : Json(nullptr);
+    mj["verdict"] = VerdictName(m.verdict.level);
+    mj["verdict_reasons"] = m.verdict.reasons;
+    if (m.verdict.level != VerdictLevel::kOk) ++out.not_ok;
+    if (m.verdict.level != VerdictLevel::kOk) out.not_ok_methods.push_back(name);
     methods[name] = mj;
     after[name] = StatsJson(m.after.stats);
     io::WriteDriftHistory(dir + "/drift_" + name + ".csv", m.estimate.history);
@@ -186,6 +271,8 @@ CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::st
     WriteOnboardBias(dir + "/onboard_gyro_bias.csv", ob, flight.initial.t_ns,
                      flight.imu.back().t_ns);
   }
+  j["validation"] = HeldOutJson(r.validation);
+  if (r.validation.ran) WriteHeldOut(dir + "/heldout.csv", r.validation, flight);
   if (!flight.warnings.empty()) j["warnings"] = flight.warnings;
   j["wall_s"] = r.wall_s;
   WriteVelocityErrors(dir + "/velocity_error.csv", r);
@@ -199,7 +286,7 @@ CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::st
   t += line;
   t += "method         drift x/y/z [deg/h]            sigma x/y/z [deg/h]          ";
   t += flight.truth_drift_b ? "error x/y/z [deg/h]          " : "";
-  t += "RMS dV E/N after [m/s]  transient   wall\n";
+  t += "RMS dV E/N after [m/s]  transient   wall  verdict\n";
   std::snprintf(line, sizeof line, "%-14s %-30s %-28s %s%8.3f %8.3f\n", "(raw gyros)", "", "",
                 flight.truth_drift_b ? "                             " : "",
                 r.before.stats.rms_e_mps, r.before.stats.rms_n_mps);
@@ -212,11 +299,13 @@ CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::st
     };
     std::string err;
     if (m.error_b) err = tri(*m.error_b * units::kRadPerSecToDegPerHour, "%8.4f");
-    std::snprintf(line, sizeof line, "%-14s %-30s %-28s %s%8.3f %8.3f %9s s %5.2f s\n",
+    std::snprintf(line, sizeof line, "%-14s %-30s %-28s %s%8.3f %8.3f %9s s %5.2f s  %s\n",
                   m.estimate.method.c_str(), tri(d, "%9.4f").c_str(), tri(s, "%8.4f").c_str(),
                   flight.truth_drift_b ? (err + "  ").c_str() : "", m.after.stats.rms_e_mps,
-                  m.after.stats.rms_n_mps, Cell(m.transient_s, "%.0f").c_str(), m.estimate.wall_s);
+                  m.after.stats.rms_n_mps, Cell(m.transient_s, "%.0f").c_str(), m.estimate.wall_s,
+                  VerdictName(m.verdict.level));
     t += line;
+    for (const std::string& why : m.verdict.reasons) t += "    " + why + "\n";
 
     ResultRow row;
     row.flight = flight.name;
@@ -232,6 +321,27 @@ CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::st
     row.transient_s = m.transient_s;
     row.wall_s = m.estimate.wall_s;
     out.rows.push_back(row);
+  }
+  if (r.validation.ran) {
+    std::snprintf(line, sizeof line,
+                  "held-out GNSS (%d blocks of %.0f s in %d folds after %.0f s): horizontal RMS "
+                  "of the coasts [m/s], fold spread of the drift x/y/z [deg/h]\n",
+                  r.validation.plan.blocks, r.validation.options.block_s,
+                  r.validation.options.folds, r.validation.options.burn_in_s);
+    t += line;
+    for (const HeldOutRow& h : r.validation.rows) {
+      const Vec3 jk = h.jackknife_sigma_b * units::kRadPerSecToDegPerHour;
+      std::snprintf(line, sizeof line, "  %-12s %8s  %8s %8s %8s  %s\n", h.name.c_str(),
+                    Cell(h.rms_h_mps, "%.3f").c_str(), Cell(jk.x(), "%.3g").c_str(),
+                    Cell(jk.y(), "%.3g").c_str(), Cell(jk.z(), "%.3g").c_str(),
+                    h.paired.best == h.name
+                        ? "best"
+                        : (h.paired.significantly_worse ? "significantly worse than the best"
+                                                        : "not significantly worse than the best"));
+      t += line;
+    }
+  } else if (!r.validation.skipped.empty()) {
+    t += "held-out GNSS validation skipped: " + r.validation.skipped + "\n";
   }
   if (flight.onboard_gyro_bias) {
     t += "onboard EKF    " + j["onboard_gyro_bias"]["drift_deg_per_h"].dump() +

@@ -23,6 +23,8 @@ struct CompareOutputs {
   std::string table;         ///< the one-screen table
   std::string figures_note;  ///< why figures were skipped ("" if drawn or not asked for)
   std::vector<ResultRow> rows;
+  int not_ok = 0;                           ///< methods with a verdict other than ok
+  std::vector<std::string> not_ok_methods;  ///< their names
 };
 
 /// Run every method of setup.compare.methods and write summary.json, drift_<method>.csv,

@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return ExitStatus(2);
+  } catch (const driftlab::cli::StrictFailure&) {
+    return ExitStatus(3);
   } catch (const driftlab::InputError& e) {
     // A signal removes the unfinished results under the writers: their failures are not news.
     if (!Interrupted()) std::fprintf(stderr, "driftlab: error: %s\n", e.what());

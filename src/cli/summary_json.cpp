@@ -8,9 +8,7 @@
 
 namespace driftlab::cli {
 
-namespace {
 Json Number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
-}  // namespace
 
 Json DegPerHour(const Vec3& v) {
   Json a = Json::array();

@@ -11,6 +11,8 @@ namespace driftlab::cli {
 
 using Json = nlohmann::ordered_json;
 
+/// A number, or null when it is not finite.
+Json Number(double x);
 /// [x, y, z] in deg/h from rad/s; NaN -> null.
 Json DegPerHour(const Vec3& rad_per_s);
 /// {"drift_deg_per_h", "sigma_deg_per_h", ["error_deg_per_h"], "wall_s", "diagnostics", ...}.

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "driftlab/core/units.h"
+#include "driftlab/estimators/static_estimator.h"
+#include "driftlab/ins/stationary_detector.h"
 
 namespace driftlab {
 
@@ -43,7 +45,16 @@ ComparisonResult RunComparison(const Flight& flight,
                                const std::vector<std::unique_ptr<DriftEstimator>>& estimators,
                                const CompareOptions& options, const ProgressFn& progress) {
   const auto t_start = std::chrono::steady_clock::now();
-  const int steps = 1 + 2 * static_cast<int>(estimators.size());
+  const bool validate = options.ValidationWanted(flight.truth_drift_b.has_value());
+  HeldOutOptions ho;
+  ho.block_s = options.heldout_block_s;
+  ho.folds = options.heldout_folds;
+  ho.burn_in_s = options.heldout_burn_in_s;
+  HeldOutPlan plan;
+  if (validate) plan = PlanHeldOut(flight, ho);
+  const bool folds = validate && plan.unavailable.empty();
+  const int steps = 1 + 2 * static_cast<int>(estimators.size()) +
+                    (folds ? ho.folds * static_cast<int>(estimators.size()) + 1 : 0);
   int step = 0;
   auto report = [&](const std::string& what) {
     if (progress) progress(what, ++step, steps);
@@ -78,6 +89,67 @@ ComparisonResult RunComparison(const Flight& flight,
     m.transient_s = TransientTimeS(m.estimate.history, flight.initial.t_ns, reference,
                                    m.estimate.sigma_b, band_floor);
     out.methods.push_back(std::move(m));
+  }
+
+  HeldOutValidation& v = out.validation;
+  v.options = ho;
+  if (validate && !folds) v.skipped = plan.unavailable;
+  if (folds) {
+    v.ran = true;
+    v.plan = plan;
+    // Folds outside, methods inside: one training copy of the flight at a time.
+    const size_t n_est = estimators.size();
+    std::vector<std::vector<Vec3>> drift(n_est, std::vector<Vec3>(ho.folds, Vec3::Constant(kNaN)));
+    std::vector<std::vector<std::string>> failure(n_est, std::vector<std::string>(ho.folds));
+    for (int f = 0; f < ho.folds; ++f) {
+      const Flight training = TrainingFlight(flight, plan, f);
+      for (size_t i = 0; i < n_est; ++i) {
+        report(estimators[i]->name() + ": held-out fold " + std::to_string(f + 1) + " of " +
+               std::to_string(ho.folds));
+        const DriftEstimate e = estimators[i]->Run(training);
+        const std::string bad = NumericalFailure(e);
+        if (!bad.empty() || !e.drift_b.array().isFinite().any()) {
+          failure[i][f] = bad.empty() ? "no estimate" : bad;
+          for (const std::string& n : e.diagnostics.notes)
+            if (n.find("no estimate") != std::string::npos) failure[i][f] = n;
+        } else {
+          drift[i][f] = e.drift_b;
+        }
+      }
+    }
+    for (size_t i = 0; i < n_est; ++i) {
+      HeldOutRow row = ScoreHeldOut(flight, plan, options.heldout_alignment, estimators[i]->name(),
+                                    drift[i], failure[i]);
+      row.jackknife_sigma_b = JackknifeSigma(drift[i]);
+      v.rows.push_back(std::move(row));
+    }
+    report("held-out score of the raw gyros, static and onboard values");
+    const std::vector<Vec3> zero(ho.folds, Vec3::Zero());
+    v.rows.push_back(ScoreHeldOut(flight, plan, options.heldout_alignment, "raw", zero));
+    if (!v.Row("static") && !DetectStationarySegments(flight).empty()) {
+      const DriftEstimate s = StaticEstimator().Run(flight);
+      if (s.drift_b.allFinite())
+        v.rows.push_back(ScoreHeldOut(flight, plan, options.heldout_alignment, "static",
+                                      std::vector<Vec3>(ho.folds, s.drift_b)));
+    }
+    if (flight.onboard_gyro_bias && !flight.onboard_gyro_bias->bias_b.empty()) {
+      const OnboardGyroBias& ob = *flight.onboard_gyro_bias;
+      size_t k = 0;  // the onboard value at the end of the flight, as in the report
+      while (k + 1 < ob.t_ns.size() && ob.t_ns[k + 1] <= flight.imu.back().t_ns) ++k;
+      v.rows.push_back(ScoreHeldOut(flight, plan, options.heldout_alignment, "onboard",
+                                    std::vector<Vec3>(ho.folds, ob.bias_b[k])));
+    }
+    CompareWithBest(&v.rows);
+  }
+
+  // The verdicts; a failed method reports no number.
+  const HeldOutRow* raw = v.Row("raw");
+  for (MethodComparison& m : out.methods) {
+    m.verdict = JudgeEstimate(m.estimate, flight, v.Row(m.estimate.method), raw);
+    if (m.verdict.level == VerdictLevel::kFailed) {
+      m.estimate.drift_b = m.estimate.sigma_b = Vec3::Constant(kNaN);
+      if (m.error_b) m.error_b = Vec3::Constant(kNaN);
+    }
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return out;

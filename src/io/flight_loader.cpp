@@ -216,6 +216,22 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
           Range::Positive(units::kMaxDriftDegPerH));
     if (!(setup.compare.transient_band_deg_per_h > 0.0))
       c.Error("transient_band_deg_per_h", "expected > 0");
+    std::string validation;
+    if (c.Get("validation", &validation)) {
+      if (validation == "auto") {
+        setup.compare.validation = ValidationMode::kAuto;
+      } else if (validation == "heldout") {
+        setup.compare.validation = ValidationMode::kHeldOut;
+      } else if (validation == "none") {
+        setup.compare.validation = ValidationMode::kNone;
+      } else {
+        c.Error("validation", "expected auto|heldout|none, got '" + validation + "'");
+      }
+    }
+    c.Get("heldout_block_s", &setup.compare.heldout_block_s, Range::Positive(1e6));
+    c.Get("heldout_folds", &setup.compare.heldout_folds, Range::Closed(2, 100));
+    c.Get("heldout_burn_in_s", &setup.compare.heldout_burn_in_s, Range::NonNegative(1e7));
+    if (!(setup.compare.heldout_block_s > 0.0)) c.Error("heldout_block_s", "expected > 0");
     c.CheckUnknown();
   }
   top.CheckUnknown();
@@ -375,6 +391,24 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
       f.warnings.push_back(imu_file + ": " + msg);
     } else if (fit.conclusive && (fit.gain < 0.3 || fit.gain > 3.0)) {
       f.warnings.push_back(imu_file + ": " + what + ": check imu.axes and the gyro unit");
+    }
+    // Straight flights: a rate no sensor of the declared grade has while the course is steady.
+    const double limit_deg_per_s =
+        std::max(kGyroSteadyRateFloorDegPerS,
+                 kGyroSteadyRatePriorSigmas * f.model.drift_sigma_deg_per_h / 3600.0);
+    if (fit.steady_windows >= kGyroSteadyMinWindows &&
+        units::RadToDeg(fit.steady_rate_radps) > limit_deg_per_s) {
+      char msg[480];
+      std::snprintf(msg, sizeof msg,
+                    "gyro unit check: while the GNSS course is steady (%d windows of 5 s) the "
+                    "gyros turn at %.3g deg/s (median), more than the %.3g deg/s any %s-grade "
+                    "sensor's bias and the attitude motion of straight flight explain: the gyro "
+                    "column is in another unit or scaled (imu.gyro_unit_check: warn or off to "
+                    "load anyway)",
+                    fit.steady_windows, units::RadToDeg(fit.steady_rate_radps), limit_deg_per_s,
+                    f.model.grade.c_str());
+      if (unit_check == "error") throw InputError(imu_file, msg);
+      f.warnings.push_back(imu_file + ": " + msg);
     }
   }
 

@@ -16,9 +16,10 @@ double Course(const GnssSample& g) { return std::atan2(g.v_n.x(), g.v_n.y()); }
 /// One window of GNSS intervals: the course change and the gyros' rotation about the vertical.
 struct Window {
   double dt_s = 0.0;
-  double dchi_rad = 0.0;       ///< GNSS course change, clockwise
-  double dpsi_rad = 0.0;       ///< gyro rotation about the vertical, clockwise
-  double sigma_chi_rad = 0.0;  ///< course noise of the window (both ends)
+  double dchi_rad = 0.0;         ///< GNSS course change, clockwise
+  double dpsi_rad = 0.0;         ///< gyro rotation about the vertical, clockwise
+  double sigma_chi_rad = 0.0;    ///< course noise of the window (both ends)
+  Vec3 dtheta_b = Vec3::Zero();  ///< the gyros' whole rotation vector over the window
 };
 
 }  // namespace
@@ -62,6 +63,7 @@ GyroCourseFit FitGyroToGnssCourse(const std::vector<ImuSample>& imu,
           std::clamp(dvel.norm() / (kStandardGravityMps2 * imu_dt), 1.0, o.max_load_factor);
       w.dpsi_rad += -dtheta.dot(dvel.normalized()) * load_factor;
     }
+    w.dtheta_b += dtheta;
     w.dchi_rad += WrapPi(Course(b) - Course(a));
     w.dt_s += dt;
     if (w.dt_s >= o.window_s) {
@@ -81,6 +83,17 @@ GyroCourseFit FitGyroToGnssCourse(const std::vector<ImuSample>& imu,
   std::vector<double> straight_rates;
   for (const Window& x : windows)
     if (std::abs(x.dchi_rad) < 2.0 * x.sigma_chi_rad) straight_rates.push_back(x.dpsi_rad / x.dt_s);
+  // The whole rate of the windows with a steady course: a sensor's bias (and the Earth rate)
+  // plus what little the attitude moves while the course does not change.
+  std::vector<double> steady;
+  for (const Window& x : windows)
+    if (std::abs(x.dchi_rad) < 2.0 * x.sigma_chi_rad) steady.push_back(x.dtheta_b.norm() / x.dt_s);
+  fit.steady_windows = static_cast<int>(steady.size());
+  if (!steady.empty()) {
+    auto mid = steady.begin() + steady.size() / 2;
+    std::nth_element(steady.begin(), mid, steady.end());
+    fit.steady_rate_radps = *mid;
+  }
   if (static_cast<int>(straight_rates.size()) >= o.min_straight_windows) {
     auto mid = straight_rates.begin() + straight_rates.size() / 2;
     std::nth_element(straight_rates.begin(), mid, straight_rates.end());

@@ -101,6 +101,33 @@ TEST(CompareCli, RealFlightsCompleteWithEveryFileAndFiniteNumbers) {
       EXPECT_TRUE(s.contains("onboard_gyro_bias"));  // the onboard EKF as a reference
       EXPECT_TRUE(fs::exists(tmp / "out/onboard_gyro_bias.csv"));
     }
+    // Issue 14: no truth, so the held-out GNSS validation runs; every method has a verdict, and
+    // each is ok or says why not; where ok, its sigma is within 2x of its fold spread.
+    ASSERT_EQ(s["validation"]["method"], "heldout");
+    const Json& rows = s["validation"]["heldout"];
+    EXPECT_TRUE(rows.contains("raw"));
+    EXPECT_TRUE(rows.contains("static"));
+    if (std::string(c).find("thor") != std::string::npos) EXPECT_TRUE(rows.contains("onboard"));
+    EXPECT_TRUE(fs::exists(tmp / "out/heldout.csv"));
+    EXPECT_TRUE(fs::exists(tmp / "out/heldout.png"));
+    EXPECT_LT(rows["kalman"]["rms_h_mps"].get<double>(), rows["raw"]["rms_h_mps"].get<double>());
+    for (const auto& [name, m] : s["methods"].items()) {
+      const std::string verdict = m["verdict"];
+      std::printf("%s %s: %s\n", c, name.c_str(), verdict.c_str());
+      for (const auto& why : m["verdict_reasons"]) std::printf("    %s\n", why.dump().c_str());
+      EXPECT_TRUE(verdict == "ok" || verdict == "doubtful" || verdict == "failed") << verdict;
+      if (verdict != "ok") EXPECT_FALSE(m["verdict_reasons"].empty()) << name;
+      if (verdict == "failed")
+        for (const auto& d : m["drift_deg_per_h"]) EXPECT_TRUE(d.is_null()) << name;
+      if (verdict != "ok" || !rows.contains(name)) continue;
+      for (int i = 0; i < 3; ++i) {
+        const Json& sig = m["sigma_deg_per_h"][i];
+        const Json& jk = rows[name]["jackknife_sigma_deg_per_h"][i];
+        if (sig.is_null() || jk.is_null()) continue;
+        EXPECT_LE(jk.get<double>(), 2.0 * sig.get<double>()) << name << " axis " << i;
+        EXPECT_GE(jk.get<double>(), 0.5 * sig.get<double>()) << name << " axis " << i;
+      }
+    }
   }
 }
 
@@ -243,6 +270,27 @@ TEST(CompareCli, TenHourFlightRunsThroughCompare) {
     EXPECT_LT(after["rms_e_mps"].get<double>(),
               s["velocity_error"]["before"]["rms_e_mps"].get<double>());
   }
+}
+
+TEST(CompareCli, StrictExitsThreeWhenAVerdictIsNotOk) {
+  TempDir tmp("cmp_strict");
+  const std::string good = test::SourcePath("tests/data/bad_input/good/flight.yaml");
+  // The static method on a flight without a stationary segment: failed, with the reason.
+  auto r = RunCli("compare " + good + " --methods kalman,static --no-figures --strict --out " +
+                  (tmp / "a"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("--strict: 1 method(s) not ok: static"), std::string::npos) << r.output;
+  const Json s = ReadJson(tmp / "a/summary.json");  // written anyway
+  EXPECT_EQ(s["methods"]["static"]["verdict"], "failed");
+  EXPECT_FALSE(s["methods"]["static"]["verdict_reasons"].empty());
+  EXPECT_EQ(s["methods"]["kalman"]["verdict"], "ok") << s["methods"]["kalman"]["verdict_reasons"];
+  EXPECT_TRUE(s["validation"]["method"].is_null());  // the flight has truth: auto is none
+  // Without --strict the same run exits 0; with only ok methods --strict exits 0.
+  EXPECT_EQ(RunCli("compare " + good + " --methods kalman,static --no-figures --out " + (tmp / "b"))
+                .exit_code,
+            0);
+  r = RunCli("compare " + good + " --methods kalman --no-figures --strict --out " + (tmp / "c"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 }  // namespace

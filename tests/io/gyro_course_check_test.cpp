@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include "cli_util.h"
@@ -137,6 +139,49 @@ TEST(GyroCourseCheck, TheBundledRealFlightsPass) {
     for (const std::string& w : f.warnings)
       EXPECT_EQ(w.find("GNSS course"), std::string::npos) << w;
   }
+}
+
+/// Issue 14: a 20-s straight log whose gyros were scaled by 5,700 ran to exit 0 with drifts
+/// of -51 +/- 10 deg/h. Its course is steady, so the gain is not judged; the steady-course rate
+/// (the Earth rate alone is 24 deg/s after the scaling) is no bias of any grade.
+TEST(GyroCourseCheck, AScaledGyroLogOnAStraightFlightIsRefused) {
+  const test::TempDir dir("gyro_scaled");
+  const std::string good = test::SourcePath("tests/data/bad_input/good/");
+  std::filesystem::copy_file(good + "flight.yaml", dir / "flight.yaml");
+  for (const char* f : {"gnss.csv", "truth.csv"}) {  // the first 20 s (a straight line)
+    std::ifstream in(good + f);
+    std::ofstream out(dir / f);
+    std::string line;
+    while (std::getline(in, line))
+      if (line[0] == 't' || std::atof(line.c_str()) <= 20.0) out << line << "\n";
+  }
+  std::ifstream in(good + "imu.csv");
+  std::ofstream out(dir / "imu.csv");
+  std::string line;
+  std::getline(in, line);
+  out << line << "\n";
+  while (std::getline(in, line)) {
+    double t, g[3], a[3];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &t, &g[0], &g[1], &g[2],
+                          &a[0], &a[1], &a[2]),
+              7);
+    if (t > 20.0) break;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%.9f,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e\n", t, 5700 * g[0],
+                  5700 * g[1], 5700 * g[2], a[0], a[1], a[2]);
+    out << buf;
+  }
+  out.close();
+  try {
+    LoadFlight(dir / "flight.yaml");
+    ADD_FAILURE() << "a scaled gyro log loaded";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("gyro unit check"), std::string::npos) << what;
+    EXPECT_NE(what.find("imu.csv"), std::string::npos) << what;
+  }
+  // The unscaled log passes.
+  EXPECT_NO_THROW(LoadFlight(good + "flight.yaml"));
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 
 #include "driftlab/estimators/estimator.h"
 #include "driftlab/harness/compare_options.h"
+#include "driftlab/harness/heldout_validation.h"
+#include "driftlab/harness/verdict.h"
 #include "driftlab/ins/free_inertial.h"
 
 namespace driftlab {
@@ -20,11 +22,29 @@ struct MethodComparison {
   FreeInertialResult after;     ///< free-inertial run with the estimate applied
   double transient_s = kNaN;    ///< from the start of the flight
   std::optional<Vec3> error_b;  ///< estimate - truth, rad/s (NaN on axes not estimated)
+  Verdict verdict;              ///< failed: drift_b and sigma_b are NaN (null in summary.json)
+};
+
+/// The held-out GNSS validation of one comparison (harness/heldout_validation.h).
+struct HeldOutValidation {
+  bool ran = false;
+  std::string skipped;  ///< why it did not run ("" when it ran or was not asked for)
+  HeldOutOptions options;
+  HeldOutPlan plan;
+  /// One row per method (its name), then "raw", "static" (when the flight has stationary
+  /// segments and static is not a method) and "onboard" (when the flight has an onboard bias).
+  std::vector<HeldOutRow> rows;
+  const HeldOutRow* Row(const std::string& name) const {
+    for (const HeldOutRow& r : rows)
+      if (r.name == name) return &r;
+    return nullptr;
+  }
 };
 
 struct ComparisonResult {
   FreeInertialResult before;
   std::vector<MethodComparison> methods;
+  HeldOutValidation validation;
   double wall_s = 0.0;
 };
 

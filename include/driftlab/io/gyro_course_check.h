@@ -21,6 +21,10 @@ struct GyroCourseFit {
   int turning_windows = 0;         ///< windows whose course change is a turn (the fit's data)
   double course_change_rad = 0.0;  ///< sum of |course change| over those windows
   bool conclusive = false;         ///< enough turning to judge the unit
+  /// Median over the windows with a steady course of the gyros' whole rate |dtheta| / dt
+  /// (bias, Earth rate and the small attitude motion of straight flight), rad/s; NaN if none.
+  double steady_rate_radps = std::numeric_limits<double>::quiet_NaN();
+  int steady_windows = 0;
 };
 
 struct GyroCourseCheckOptions {
@@ -46,5 +50,12 @@ GyroCourseFit FitGyroToGnssCourse(const std::vector<ImuSample>& imu,
 
 /// Gain above which the gyros are reported as likely deg/s (geometric middle of 1 and 57.3).
 inline constexpr double kGyroCourseDegPerSecGain = 7.5;
+
+/// A steady-course rate above max(this floor, kGyroSteadyRatePriorSigmas x the grade's drift
+/// prior) is no bias a sensor of that grade has: the gyros are in another unit or scaled.
+/// The floor covers the attitude motion of straight flight in turbulence (a few deg/s).
+inline constexpr double kGyroSteadyRateFloorDegPerS = 10.0;
+inline constexpr double kGyroSteadyRatePriorSigmas = 10.0;
+inline constexpr int kGyroSteadyMinWindows = 2;
 
 }  // namespace driftlab::io
