@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
+#include "driftlab/harness/verdict.h"
 #include "driftlab/io/drift_io.h"
 #include "driftlab/io/flight_loader.h"
 #include "driftlab/io/output_dir.h"
@@ -55,13 +56,20 @@ void AddEstimateCommand(CLI::App& app) {
       e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       io::WriteDriftHistory(dir.File(m == methods.front() ? "drift.csv" : "drift_" + m + ".csv"),
                             e.history);
+      // The verdict from the method's own statistics (no held-out validation here: `compare`).
+      const Verdict v = JudgeEstimate(e, flight, nullptr, nullptr);
+      if (v.level == VerdictLevel::kFailed) e.drift_b = e.sigma_b = Vec3::Constant(kNaN);
       jm[m] = EstimateJson(e, flight);
+      jm[m]["verdict"] = VerdictName(v.level);
+      jm[m]["verdict_reasons"] = v.reasons;
       const Vec3 d = e.drift_b * units::kRadPerSecToDegPerHour;
       const Vec3 s = e.sigma_b * units::kRadPerSecToDegPerHour;
       std::printf(
           "%-13s drift [deg/h]  x %9.4f +/- %.4f   y %9.4f +/- %.4f   z %9.4f +/- %.4f   (%.2f "
           "s)\n",
           m.c_str(), d.x(), s.x(), d.y(), s.y(), d.z(), s.z(), e.wall_s);
+      std::printf("%-13s verdict: %s\n", "", VerdictName(v.level));
+      for (const std::string& why : v.reasons) std::printf("%-13s   %s\n", "", why.c_str());
       if (flight.truth_drift_b) {
         const Vec3 err = (e.drift_b - *flight.truth_drift_b) * units::kRadPerSecToDegPerHour;
         std::printf("%-13s error vs truth  x %9.4f            y %9.4f            z %9.4f\n", "",

@@ -291,6 +291,13 @@ TEST(CompareCli, StrictExitsThreeWhenAVerdictIsNotOk) {
             0);
   r = RunCli("compare " + good + " --methods kalman --no-figures --strict --out " + (tmp / "c"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
+  // `estimate` gives the verdict from the method's own statistics too.
+  r = RunCli("estimate " + good + " --method static --out " + (tmp / "d"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("verdict: failed"), std::string::npos) << r.output;
+  const Json e = ReadJson(tmp / "d/summary.json");
+  EXPECT_EQ(e["methods"]["static"]["verdict"], "failed");
+  EXPECT_TRUE(e["methods"]["static"]["drift_deg_per_h"][0].is_null());
 }
 
 }  // namespace
