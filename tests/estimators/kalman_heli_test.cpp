@@ -14,16 +14,16 @@
 namespace driftlab {
 namespace {
 
-constexpr double kDegH = units::kRadPerSecToDegPerHour;
+constexpr double kToDegH = units::kRadPerSecToDegPerHour;
 
 Vec3 ErrorDegH(const DriftEstimate& e, const Flight& f) {
-  return (e.drift_b - *f.truth_drift_b) * kDegH;
+  return (e.drift_b - *f.truth_drift_b) * kToDegH;
 }
 
 // The bounds: |error| < 0.1 deg/h on x and y, < 0.3 deg/h on z, each within 3 sigma.
 void ExpectWithinBounds(const DriftEstimate& e, const Flight& f, const char* what) {
   const Vec3 err = ErrorDegH(e, f);
-  const Vec3 sig = e.sigma_b * kDegH;
+  const Vec3 sig = e.sigma_b * kToDegH;
   std::printf("%s: error [%.4f, %.4f, %.4f] deg/h, sigma [%.4f, %.4f, %.4f] deg/h\n", what, err.x(),
               err.y(), err.z(), sig.x(), sig.y(), sig.z());
   const Vec3 bound(0.1, 0.1, 0.3);
@@ -114,7 +114,7 @@ TEST_F(KalmanHeli, RtsHistoryIsFlatAtTheFinalFilteredEstimate) {
   EXPECT_LT(max_dev, 1e-3);
   EXPECT_LT(max_sig_dev, 1e-3);
   // The filtered history is not flat (it converges).
-  EXPECT_GT(std::abs(f.history.front().drift_b.x() - f.drift_b.x()) * kDegH, 1.0);
+  EXPECT_GT(std::abs(f.history.front().drift_b.x() - f.drift_b.x()) * kToDegH, 1.0);
 }
 
 // The transient. Two measures: (a) the issue's, the time after which the estimate stays within
@@ -127,7 +127,7 @@ TEST_F(KalmanHeli, TransientIsReported) {
   const DriftEstimate e = KalmanEstimator(flight_->kalman).Run(*flight_);
   const Vec3 t_2sigma(Figure(e, "transient_x_s"), Figure(e, "transient_y_s"),
                       Figure(e, "transient_z_s"));
-  const Vec3 t_01 = SettlingTimeS(e.history, e.drift_b, Vec3::Constant(0.1 / kDegH));
+  const Vec3 t_01 = SettlingTimeS(e.history, e.drift_b, Vec3::Constant(0.1 / kToDegH));
   std::printf(
       "transient: within 2 final sigma [%.0f, %.0f, %.0f] s; within 0.1 deg/h "
       "[%.0f, %.0f, %.0f] s\n",

@@ -126,7 +126,7 @@ TEST_F(ErrorModelVsNonlinear, PaperModelWithinFivePercentOver10Minutes) {
   EXPECT_LT(rel10(0), 0.05);
   EXPECT_LT(rel10(1), 0.05);
   // Eq. 1 drops the Coriolis and transport terms of dV': over 30 min it misses the 1 % that the
-  // full model meets (DESIGN section 4 measured about 6 %).
+  // full model meets (docs/design.md section 4 measured about 6 %).
   EXPECT_GT(rel30(0), 0.02);
 }
 

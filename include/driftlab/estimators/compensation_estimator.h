@@ -1,4 +1,4 @@
-// Compensation estimation (method 2, the paper's eq. 3; DESIGN section 5.2): negative feedback
+// Compensation estimation (method 2, the paper's eq. 3; docs/design.md section 5.2): negative feedback
 // of the velocity mismatch dV = V_INS - V_GNSS (E, N, at each GNSS time of validity) inside the
 // mechanization, through Strapdown::SetFeedback:
 //   f_c_n = [-K1 dVE, -K1 dVN, 0]      added to the specific force in the velocity update,

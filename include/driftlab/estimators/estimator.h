@@ -1,4 +1,4 @@
-// The one interface all three drift estimators share (DESIGN section 5): one Flight in, one
+// The one interface all three drift estimators share (docs/design.md section 5): one Flight in, one
 // DriftEstimate out, so the comparison harness treats the Kalman filter, the compensation loop
 // and the smoother alike.
 #pragma once

@@ -3,7 +3,7 @@
 // Open loop (the paper): the mechanization runs free-inertial with raw gyros; the flight is
 // linearised along that run (ins/linearized_flight.h) and RunLinearKalman filters (and, with
 // smooth, RTS-smooths) the error state. Valid while the free-inertial errors stay small enough
-// for the linear model (a few deg/h over tens of minutes; DESIGN section 4).
+// for the linear model (a few deg/h over tens of minutes; docs/design.md section 4).
 //
 // Closed loop: the filter drives the mechanization itself. After every epoch the estimate is
 // fed back and the error state reset to zero:

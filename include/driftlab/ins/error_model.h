@@ -1,4 +1,4 @@
-// The SINS error model (DESIGN section 4; the paper's eq. 1 in general form), shared by the
+// The SINS error model (docs/design.md section 4; the paper's eq. 1 in general form), shared by the
 // Kalman filter, its RTS pass and the batch smoother.
 //
 // State (named offsets below): [dVE, dVN, PhiE, PhiN, PhiUP, wx, wy, wz] and optionally the

@@ -1,6 +1,6 @@
 // The free-inertial job: the mechanization from the initial state with a given gyro correction,
 // horizontal channel free, vertical damped from GNSS height; velocity errors INS - GNSS at the
-// GNSS times of validity (DESIGN section 6, steps 2 and 4).
+// GNSS times of validity (docs/design.md section 6, steps 2 and 4).
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// Strapdown mechanization in the ENU navigation frame (DESIGN section 3).
+// Strapdown mechanization in the ENU navigation frame (docs/design.md section 3).
 //
 // Per IMU record (increments over (t_prev, t]):
 //  - gyro and accelerometer corrections: dtheta -= drift_b dt, dvel -= accel_bias_b dt;

@@ -1,5 +1,5 @@
 // A simulation scenario: the motion profile, the IMU error model and the GNSS model
-// (DESIGN section 7), as plain data; io/scenario_loader.h reads it from YAML.
+// (docs/design.md section 7), as plain data; io/scenario_loader.h reads it from YAML.
 #pragma once
 
 #include <cstdint>
