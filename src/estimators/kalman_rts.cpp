@@ -7,23 +7,24 @@ namespace driftlab {
 namespace {
 
 // The recursion with fixed-size matrices (the state size is 8 or 10): several times faster
-// than the bounded-dynamic ErrMat for the 8x8 products and the Cholesky solve.
-template <int N>
-void Backward(const std::vector<const ErrMat*>& A, const std::vector<const ErrMat*>& Qd,
-              const std::vector<ErrVec>& x_filt, const std::vector<ErrMat>& P_filt,
-              const std::vector<ErrVec>& x_pred, std::vector<ErrVec>* x_smooth,
-              std::vector<ErrMat>* P_smooth) {
+// than the bounded-dynamic ErrMat for the 8x8 products and the Cholesky solve. Source::Load(k,
+// ...) gives A_{k+1}, Qd_{k+1}, x_p_{k+1} and x_f_k, P_f_k; Source::LoadLast the filtered state
+// of the last epoch; emit(k, x_s, P_s) takes the smoothed state of each epoch, last first.
+template <int N, class Source, class Emit>
+void Backward(size_t K, const Source& src, Emit&& emit) {
   using Mat = Eigen::Matrix<double, N, N>;
   using Vec = Eigen::Matrix<double, N, 1>;
-  const size_t K = x_filt.size();
-  Vec xs = x_filt[K - 1];
-  Mat Ps = P_filt[K - 1];
+  Vec xs;
+  Mat Ps;
+  src.LoadLast(K, &xs, &Ps);
+  emit(K - 1, xs, Ps);
+  Mat Ak1, Qdk1, Pf;
+  Vec xpk1, xf;
   for (size_t k = K - 1; k-- > 0;) {
-    const Mat Ak1 = *A[k + 1];
-    const Mat Pf = P_filt[k];
+    src.Load(k, &Ak1, &Qdk1, &xpk1, &xf, &Pf);
     // G^T = Pp^{-1} (A Pf), since Pf and Pp are symmetric.
     const Mat APf = Ak1 * Pf;
-    Mat Pp = APf * Ak1.transpose() + Mat(*Qd[k + 1]);
+    Mat Pp = APf * Ak1.transpose() + Qdk1;
     Pp = 0.5 * (Pp + Pp.transpose()).eval();
     Mat Gt;
     Eigen::LLT<Mat> llt(Pp);
@@ -32,11 +33,59 @@ void Backward(const std::vector<const ErrMat*>& A, const std::vector<const ErrMa
     } else {
       Gt = Pp.ldlt().solve(APf);
     }
-    xs = Vec(x_filt[k]) + Gt.transpose() * (xs - Vec(x_pred[k + 1]));
+    xs = xf + Gt.transpose() * (xs - xpk1);
     Ps = Pf + Gt.transpose() * (Ps - Pp) * Gt;
     Ps = 0.5 * (Ps + Ps.transpose()).eval();
-    (*x_smooth)[k] = xs;
-    (*P_smooth)[k] = Ps;
+    emit(k, xs, Ps);
+  }
+}
+
+/// Per-epoch vectors of full matrices (the open-loop filter's, with A and Qd in its
+/// LinearizedFlight).
+struct VectorSource {
+  const std::vector<const ErrMat*>& A;
+  const std::vector<const ErrMat*>& Qd;
+  const std::vector<ErrVec>& x_filt;
+  const std::vector<ErrMat>& P_filt;
+  const std::vector<ErrVec>& x_pred;
+
+  template <class Mat, class Vec>
+  void LoadLast(size_t K, Vec* xf, Mat* Pf) const {
+    *xf = x_filt[K - 1];
+    *Pf = P_filt[K - 1];
+  }
+  template <class Mat, class Vec>
+  void Load(size_t k, Mat* Ak1, Mat* Qdk1, Vec* xpk1, Vec* xf, Mat* Pf) const {
+    *Ak1 = *A[k + 1];
+    *Qdk1 = *Qd[k + 1];
+    *xpk1 = x_pred[k + 1];
+    *xf = x_filt[k];
+    *Pf = P_filt[k];
+  }
+};
+
+struct HistorySource {
+  const RtsHistory& h;
+
+  template <class Mat, class Vec>
+  void LoadLast(size_t K, Vec* xf, Mat* Pf) const {
+    h.LoadFiltered(K - 1, xf->data(), Pf->data());
+  }
+  template <class Mat, class Vec>
+  void Load(size_t k, Mat* Ak1, Mat* Qdk1, Vec* xpk1, Vec* xf, Mat* Pf) const {
+    h.LoadTransition(k + 1, Ak1->data(), Qdk1->data(), xpk1->data());
+    h.LoadFiltered(k, xf->data(), Pf->data());
+  }
+};
+
+template <class Source, class Emit>
+void Dispatch(int n, size_t K, const Source& src, Emit&& emit) {
+  if (n == kNumBaseStates) {
+    Backward<kNumBaseStates>(K, src, emit);
+  } else if (n == kMaxStates) {
+    Backward<kMaxStates>(K, src, emit);
+  } else {
+    throw std::logic_error("RtsBackwardPass: the error state has 8 or 10 states");
   }
 }
 
@@ -50,16 +99,25 @@ void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<cons
   x_smooth->resize(K);
   P_smooth->resize(K);
   if (K == 0) return;
-  (*x_smooth)[K - 1] = x_filt[K - 1];
-  (*P_smooth)[K - 1] = P_filt[K - 1];
-  const int n = static_cast<int>(x_filt[0].size());
-  if (n == kNumBaseStates) {
-    Backward<kNumBaseStates>(A, Qd, x_filt, P_filt, x_pred, x_smooth, P_smooth);
-  } else if (n == kMaxStates) {
-    Backward<kMaxStates>(A, Qd, x_filt, P_filt, x_pred, x_smooth, P_smooth);
-  } else {
-    throw std::logic_error("RtsBackwardPass: the error state has 8 or 10 states");
-  }
+  const VectorSource src{A, Qd, x_filt, P_filt, x_pred};
+  Dispatch(static_cast<int>(x_filt[0].size()), K, src,
+           [&](size_t k, const auto& xs, const auto& Ps) {
+             (*x_smooth)[k] = xs;
+             (*P_smooth)[k] = Ps;
+           });
+}
+
+void RtsBackwardPass(const RtsHistory& history, const RtsEpochFn& emit) {
+  const size_t K = history.size();
+  if (K == 0) return;
+  ErrVec xs;
+  ErrMat Ps;
+  Dispatch(history.num_states(), K, HistorySource{history},
+           [&](size_t k, const auto& xs_fixed, const auto& Ps_fixed) {
+             xs = xs_fixed;
+             Ps = Ps_fixed;
+             emit(k, xs, Ps);
+           });
 }
 
 }  // namespace driftlab

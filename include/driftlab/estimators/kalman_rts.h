@@ -11,8 +11,10 @@
 // (LDLT if it is only semi-definite). The state has 8 or 10 states (std::logic_error otherwise).
 #pragma once
 
+#include <functional>
 #include <vector>
 
+#include "driftlab/estimators/rts_history.h"
 #include "driftlab/ins/error_model.h"
 
 namespace driftlab {
@@ -23,5 +25,13 @@ void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<cons
                      const std::vector<ErrVec>& x_filt, const std::vector<ErrMat>& P_filt,
                      const std::vector<ErrVec>& x_pred, std::vector<ErrVec>* x_smooth,
                      std::vector<ErrMat>* P_smooth);
+
+/// The smoothed state of epoch k, handed over as the pass reaches it.
+using RtsEpochFn = std::function<void(size_t k, const ErrVec& x_smooth, const ErrMat& P_smooth)>;
+
+/// The same pass over a compact history (estimators/rts_history.h): calls emit once per epoch,
+/// from the last (x_s = x_f, P_s = P_f) down to epoch 0, so a caller keeps only what it needs
+/// of the smoothed states. Equal to the pass above on the same epochs, bit for bit.
+void RtsBackwardPass(const RtsHistory& history, const RtsEpochFn& emit);
 
 }  // namespace driftlab
