@@ -23,14 +23,26 @@ KalmanTrack RunKalmanOpenLoop(const Flight& flight, const KalmanOptions& o, bool
   ko.gate_chi2 = o.GateChi2();
   ko.max_gate_lockout_s = o.max_gate_lockout_s;
   ko.smooth = smooth;
-  const LinearKalmanResult r = RunLinearKalman(lin, ErrVec::Zero(n), o.InitialCovariance(), ko);
-
   KalmanTrack tr;
   const size_t N = lin.epochs.size();
+  // Of the smoothed states only the drifts and their sigmas are kept.
+  ko.keep_smoothed = false;
+  if (smooth) {
+    tr.drift_smooth_b.resize(N);
+    tr.sigma_smooth_b.resize(N);
+    ko.on_smoothed = [&tr](size_t k, const ErrVec& x_s, const ErrMat& P_s) {
+      tr.drift_smooth_b[k] = x_s.segment<3>(kDriftX);
+      tr.sigma_smooth_b[k] = P_s.diagonal().segment<3>(kDriftX).cwiseSqrt();
+    };
+  }
+  const LinearKalmanResult r = RunLinearKalman(lin, ErrVec::Zero(n), o.InitialCovariance(), ko);
+
   tr.t_ns.reserve(N);
   tr.has_measurement.reserve(N);
   tr.drift_b.reserve(N);
   tr.sigma_b.reserve(N);
+  tr.sigma_dv_mps.reserve(N);
+  tr.sigma_phi_rad.reserve(N);
   for (size_t k = 0; k < N; ++k) {
     const LinearizedEpoch& e = lin.epochs[k];
     tr.t_ns.push_back(e.t_ns);
@@ -43,10 +55,6 @@ KalmanTrack RunKalmanOpenLoop(const Flight& flight, const KalmanOptions& o, bool
     tr.sigma_b.push_back(r.P_filt[k].diagonal().segment<3>(kDriftX).cwiseSqrt());
     tr.sigma_dv_mps.push_back(r.P_filt[k].diagonal().segment<2>(kDVE).cwiseSqrt());
     tr.sigma_phi_rad.push_back(r.P_filt[k].diagonal().segment<3>(kPhiE).cwiseSqrt());
-    if (smooth) {
-      tr.drift_smooth_b.push_back(r.x_smooth[k].segment<3>(kDriftX));
-      tr.sigma_smooth_b.push_back(r.P_smooth[k].diagonal().segment<3>(kDriftX).cwiseSqrt());
-    }
   }
   tr.innovations = r.innovations;
   tr.updates = r.updates;

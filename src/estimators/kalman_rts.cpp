@@ -107,6 +107,22 @@ void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<cons
            });
 }
 
+void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<const ErrMat*>& Qd,
+                     const std::vector<ErrVec>& x_filt, const std::vector<ErrMat>& P_filt,
+                     const std::vector<ErrVec>& x_pred, const RtsEpochFn& emit) {
+  const size_t K = x_filt.size();
+  if (K == 0) return;
+  const VectorSource src{A, Qd, x_filt, P_filt, x_pred};
+  ErrVec xs;
+  ErrMat Ps;
+  Dispatch(static_cast<int>(x_filt[0].size()), K, src,
+           [&](size_t k, const auto& xs_fixed, const auto& Ps_fixed) {
+             xs = xs_fixed;
+             Ps = Ps_fixed;
+             emit(k, xs, Ps);
+           });
+}
+
 void RtsBackwardPass(const RtsHistory& history, const RtsEpochFn& emit) {
   const size_t K = history.size();
   if (K == 0) return;

@@ -49,7 +49,13 @@ LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0
       A[k] = &lin.epochs[k].A;
       Qd[k] = &lin.epochs[k].Qd;
     }
-    RtsBackwardPass(A, Qd, r.x_filt, r.P_filt, x_pred, &r.x_smooth, &r.P_smooth);
+    if (options.keep_smoothed) {
+      RtsBackwardPass(A, Qd, r.x_filt, r.P_filt, x_pred, &r.x_smooth, &r.P_smooth);
+      if (options.on_smoothed)
+        for (size_t k = N; k-- > 0;) options.on_smoothed(k, r.x_smooth[k], r.P_smooth[k]);
+    } else if (options.on_smoothed) {
+      RtsBackwardPass(A, Qd, r.x_filt, r.P_filt, x_pred, options.on_smoothed);
+    }
   }
   return r;
 }

@@ -29,6 +29,12 @@ void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<cons
 /// The smoothed state of epoch k, handed over as the pass reaches it.
 using RtsEpochFn = std::function<void(size_t k, const ErrVec& x_smooth, const ErrMat& P_smooth)>;
 
+/// The same pass on the same vectors, handing each smoothed epoch to emit (last first) instead
+/// of keeping it; bit for bit the pass above.
+void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<const ErrMat*>& Qd,
+                     const std::vector<ErrVec>& x_filt, const std::vector<ErrMat>& P_filt,
+                     const std::vector<ErrVec>& x_pred, const RtsEpochFn& emit);
+
 /// The same pass over a compact history (estimators/rts_history.h): calls emit once per epoch,
 /// from the last (x_s = x_f, P_s = P_f) down to epoch 0, so a caller keeps only what it needs
 /// of the smoothed states. Equal to the pass above on the same epochs, bit for bit.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "driftlab/estimators/estimator.h"
+#include "driftlab/estimators/kalman_rts.h"
 #include "driftlab/ins/linearized_flight.h"
 
 namespace driftlab {
@@ -18,11 +19,17 @@ struct LinearKalmanOptions {
   /// (estimators/gate_lockout.h); 0 = never.
   double max_gate_lockout_s = 0.0;
   bool smooth = true;  ///< run the RTS backward pass
+  /// With smooth: keep every smoothed state in the result (x_smooth, P_smooth), or (false)
+  /// keep none and hand each to on_smoothed only: 904 bytes less per epoch, for callers that
+  /// need a few components (the open-loop Kalman estimator keeps the drifts and their sigmas).
+  bool keep_smoothed = true;
+  /// With smooth, called once per epoch, last epoch first (estimators/kalman_rts.h).
+  RtsEpochFn on_smoothed;
 };
 
 struct LinearKalmanResult {
   // One entry per epoch of the LinearizedFlight (after its update, if any).
-  std::vector<ErrVec> x_filt, x_smooth;
+  std::vector<ErrVec> x_filt, x_smooth;  ///< x_smooth: empty unless smooth and keep_smoothed
   std::vector<ErrMat> P_filt, P_smooth;
   std::vector<InnovationSample> innovations;  ///< one per measurement epoch
   long updates = 0, rejected = 0;
