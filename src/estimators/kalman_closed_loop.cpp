@@ -24,7 +24,8 @@ class ClosedLoopFilter : public InsObserver {
         out_(out),
         n_(o.ErrorModel().num_states()),
         prop_(o.ErrorModel(), o.propagation_interval_s),
-        gate_(o.GateChi2(), o.max_gate_lockout_s) {
+        gate_(o.GateChi2(), o.max_gate_lockout_s),
+        history_(n_) {
     if (f.stationary.zupt) {
       segments_ = DetectStationarySegments(f);
       for (const StationarySegment& sg : segments_)
@@ -42,14 +43,10 @@ class ClosedLoopFilter : public InsObserver {
     out_->t_ns.reserve(reserve);
     out_->drift_b.reserve(reserve);
     out_->sigma_b.reserve(reserve);
-    if (smooth_) {
-      A_.reserve(reserve);
-      Qd_.reserve(reserve);
-      x_pred_.reserve(reserve);
-      x_filt_.reserve(reserve);
-      P_filt_.reserve(reserve);
-      drift_before_.reserve(reserve);
-    }
+    out_->has_measurement.reserve(reserve);
+    out_->sigma_dv_mps.reserve(reserve);
+    out_->sigma_phi_rad.reserve(reserve);
+    if (smooth_) drift_before_.reserve(reserve);
   }
 
   void OnImu(Strapdown& ins, const ImuSample& s) override {
@@ -75,21 +72,13 @@ class ClosedLoopFilter : public InsObserver {
     tr.x_final = x_filt_last_;
     tr.P_final = P_;
     if (n_ == kMaxStates) tr.accel_bias_b = accel_bias_total_b_;
-    if (!smooth_ || x_filt_.empty()) return;
-    std::vector<const ErrMat*> A(A_.size()), Qd(Qd_.size());
-    for (size_t k = 0; k < A_.size(); ++k) {
-      A[k] = &A_[k];
-      Qd[k] = &Qd_[k];
-    }
-    std::vector<ErrVec> x_s;
-    std::vector<ErrMat> P_s;
-    RtsBackwardPass(A, Qd, x_filt_, P_filt_, x_pred_, &x_s, &P_s);
-    tr.drift_smooth_b.resize(x_s.size());
-    tr.sigma_smooth_b.resize(x_s.size());
-    for (size_t k = 0; k < x_s.size(); ++k) {
-      tr.drift_smooth_b[k] = drift_before_[k] + x_s[k].segment<3>(kDriftX);
-      tr.sigma_smooth_b[k] = P_s[k].diagonal().segment<3>(kDriftX).cwiseSqrt();
-    }
+    if (!smooth_ || history_.empty()) return;
+    tr.drift_smooth_b.resize(history_.size());
+    tr.sigma_smooth_b.resize(history_.size());
+    RtsBackwardPass(history_, [&](size_t k, const ErrVec& x_s, const ErrMat& P_s) {
+      tr.drift_smooth_b[k] = drift_before_[k] + x_s.segment<3>(kDriftX);
+      tr.sigma_smooth_b[k] = P_s.diagonal().segment<3>(kDriftX).cwiseSqrt();
+    });
   }
 
  private:
@@ -123,11 +112,8 @@ class ClosedLoopFilter : public InsObserver {
     x_ = A * x_;
     P_ = A * P_ * A.transpose() + Qd;
     P_ = 0.5 * (P_ + P_.transpose());
-    if (smooth_) {
-      A_.push_back(A);
-      Qd_.push_back(Qd);
-      x_pred_.push_back(x_);
-    }
+    ErrVec x_pred;
+    if (smooth_) x_pred = x_;
     KalmanTrack& tr = *out_;
     if (g) {
       ++tr.gnss_epochs;
@@ -164,8 +150,7 @@ class ClosedLoopFilter : public InsObserver {
       }
     }
     if (smooth_) {
-      x_filt_.push_back(x_);
-      P_filt_.push_back(P_);
+      history_.Push(A, Qd, x_pred, x_, P_);
       drift_before_.push_back(drift_total_b_);
     }
     x_filt_last_ = x_;
@@ -211,9 +196,8 @@ class ClosedLoopFilter : public InsObserver {
   std::vector<bool> segment_used_;
   std::vector<Vec3> vertical_b_;
   TimeNs last_zupt_ns_ = std::numeric_limits<TimeNs>::min() / 2;
-  // Stored for the RTS pass.
-  std::vector<ErrMat> A_, Qd_, P_filt_;
-  std::vector<ErrVec> x_pred_, x_filt_;
+  // Stored for the RTS pass (compactly: estimators/rts_history.h).
+  RtsHistory history_;
   std::vector<Vec3> drift_before_;
 };
 
