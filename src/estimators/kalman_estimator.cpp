@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
@@ -34,7 +35,7 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
     throw InputError(flight.config_path, "kalman: the flight has no IMU data");
 
   const bool closed = o.mode == KalmanMode::kClosedLoop;
-  const KalmanTrack tr =
+  KalmanTrack tr =
       closed ? RunKalmanClosedLoop(flight, o, smooth_) : RunKalmanOpenLoop(flight, o, smooth_);
 
   DriftEstimate e;
@@ -75,12 +76,12 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   dg.gnss_epochs = tr.gnss_epochs;
   dg.updates = tr.updates;
   dg.rejected = tr.rejected;
-  dg.innovations = tr.innovations;
+  dg.innovations = std::move(tr.innovations);
   // Mean NIS of the gated updates (an update forced after a lock-out is far outside the gate
   // by construction and would swamp the consistency figure).
   double nis_sum = 0.0;
   long nis_n = 0;
-  for (const InnovationSample& in : tr.innovations)
+  for (const InnovationSample& in : dg.innovations)
     if (in.used && !(in.nis > o.GateChi2())) {
       nis_sum += in.nis;
       ++nis_n;
@@ -94,17 +95,9 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   }
   // Transient: the time after which the filtered estimate stays within 2 final sigmas of its
   // final value (the paper reports 10-20 min).
-  std::vector<DriftHistorySample> filt;
-  filt.reserve(e.history.size());
-  for (size_t k = 0; k < N; ++k) {
-    DriftHistorySample h;
-    h.t_ns = tr.t_ns[k];
-    h.drift_b = tr.drift_b[k];
-    filt.push_back(h);
-  }
   const Vec3 final_f = N > 0 ? tr.drift_b.back() : Vec3::Constant(kNaN);
   const Vec3 sigma_f = N > 0 ? tr.sigma_b.back() : Vec3::Constant(kNaN);
-  const Vec3 settle_s = SettlingTimeS(filt, final_f, 2.0 * sigma_f);
+  const Vec3 settle_s = SettlingTimeS(tr.t_ns, tr.drift_b, final_f, 2.0 * sigma_f);
 
   dg.figures = {{"closed_loop", closed ? 1.0 : 0.0},
                 {"states", static_cast<double>(tr.P_final.rows())},

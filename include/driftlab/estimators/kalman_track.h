@@ -59,5 +59,8 @@ KalmanTrack RunKalmanClosedLoop(const Flight& flight, const KalmanOptions& optio
 /// every later sample of the history; 0 if always inside, NaN for an axis without values.
 Vec3 SettlingTimeS(const std::vector<DriftHistorySample>& history, const Vec3& final_b,
                    const Vec3& band_b);
+/// The same on a history given as times and drifts (a KalmanTrack's t_ns, drift_b: no copy).
+Vec3 SettlingTimeS(const std::vector<TimeNs>& t_ns, const std::vector<Vec3>& drift_b,
+                   const Vec3& final_b, const Vec3& band_b);
 
 }  // namespace driftlab
