@@ -5,14 +5,65 @@
 #include <stdexcept>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/core/rotation.h"
 
 namespace driftlab::solvers {
 
 namespace {
 double Weight(double sigma) { return sigma > 0.0 ? 1.0 / sigma : 0.0; }
-}  // namespace
 
-ceres::CostFunction* ImuFactor::Create(const NavInterval& m) {
+using Vec6 = Eigen::Matrix<double, kBiasBlock, 1>;
+using Mat36 = Eigen::Matrix<double, 3, kBiasBlock>;
+
+/// d(ambient q) / d(tangent delta) of ceres::EigenQuaternionManifold at q (storage x, y, z, w):
+/// [w I - [v x]; -v^T].
+Eigen::Matrix<double, 4, 3> QuatPlusJacobian(const Quat& q) {
+  Eigen::Matrix<double, 4, 3> P;
+  P.topRows<3>() = q.w() * Mat3::Identity() - Skew(q.vec());
+  P.row(3) = -q.vec().transpose();
+  return P;
+}
+
+/// The ambient Jacobian (row-major, rows x 4) of a quaternion block from the Jacobian in the
+/// rotation vector theta of a left perturbation (delta = theta / 2).
+template <int kRows>
+void StoreQuatJacobian(const Eigen::Matrix<double, kRows, 3>& J_theta, const Quat& q, double* out) {
+  Eigen::Map<Eigen::Matrix<double, kRows, 4, Eigen::RowMajor>> J(out);
+  J = 2.0 * J_theta * QuatPlusJacobian(q).transpose();
+}
+
+/// Writes a fixed-size matrix row-major into a Ceres output array.
+template <typename Derived>
+void StoreRowMajor(const Eigen::MatrixBase<Derived>& m, double* out) {
+  using M = Eigen::Matrix<double, Derived::RowsAtCompileTime, Derived::ColsAtCompileTime,
+                          Derived::ColsAtCompileTime == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+  Eigen::Map<M> map(out);
+  map = m;
+}
+
+/// The frame rotation Exp(-w_in dt) of PredictInterval.
+Quat FrameRotation(const Vec3& w_in_n, double dt) {
+  return Quat(Eigen::AngleAxisd(w_in_n.norm() * dt,
+                                w_in_n.norm() > 0.0 ? Vec3(-w_in_n.normalized()) : Vec3::UnitZ()));
+}
+
+/// The quaternion of rotation vector rv as ceres::AngleAxisToQuaternion makes it, and the
+/// derivatives of its vector part (3 x 3) and scalar part (1 x 3) in rv.
+Quat QuatOfRotationVector(const Vec3& rv, Mat3* dvec_drv, Eigen::RowVector3d* dw_drv) {
+  double wxyz[4];
+  ceres::AngleAxisToQuaternion(rv.data(), wxyz);
+  const double a = rv.norm();
+  // vec = k(a) rv, k = sin(a/2)/a; d vec = k I + c2 rv rv^T, c2 = k'(a)/a (-1/24 at 0).
+  const double k = a > 0.0 ? std::sin(0.5 * a) / a : 0.5;
+  const double c2 =
+      a > 1e-4 ? (0.5 * a * std::cos(0.5 * a) - std::sin(0.5 * a)) / (a * a * a) : -1.0 / 24.0;
+  *dvec_drv = k * Mat3::Identity() + c2 * rv * rv.transpose();
+  *dw_drv = -0.5 * k * rv.transpose();
+  return Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+}
+
+/// The square-root information of an IMU factor: see ImuFactor::Create.
+Eigen::Matrix<double, 9, 9> ImuSqrtInformation(const NavInterval& m) {
   // W = L^-1 with P = L L^T. Floors on the diagonal keep a very short interval well
   // conditioned; the position floor (1 mm up to 1 s, growing with dt^2 like the model's
   // neglected second-order terms: 1.8 cm at 10 s in the preintegration test) keeps the position
@@ -27,10 +78,209 @@ ceres::CostFunction* ImuFactor::Create(const NavInterval& m) {
   const Eigen::LLT<Eigen::Matrix<double, 9, 9>> llt(P);
   if (llt.info() != Eigen::Success)
     throw std::invalid_argument("ImuFactor: preintegration covariance not positive definite");
-  const Eigen::Matrix<double, 9, 9> W =
-      llt.matrixL().solve(Eigen::Matrix<double, 9, 9>::Identity());
+  return llt.matrixL().solve(Eigen::Matrix<double, 9, 9>::Identity());
+}
+
+}  // namespace
+
+ceres::CostFunction* ImuFactor::Create(const NavInterval& m) {
   return new ceres::AutoDiffCostFunction<ImuFactor, 9, 4, 3, 3, 4, 3, 3, kBiasBlock>(
-      new ImuFactor(m, W));
+      new ImuFactor(m, ImuSqrtInformation(m)));
+}
+
+ceres::CostFunction* AnalyticImuFactor::Create(const NavInterval& m) {
+  return new AnalyticImuFactor(m, ImuSqrtInformation(m));
+}
+
+// The derivation (docs/math/factor_graph.md, "Analytic Jacobians"): with a_X = C_i X(b) for
+// X in dV, dV1, dP, dP1, K = dt^2 / 6 and [w x] written W,
+//   dp_n = v dt + g dt^2/2 - K W_cor (3 v + g dt + a_V) + a_P - W_in a_P1
+//   v_p  = v + g dt + a_V - W_in a_V1 - W_cor dp_n
+// and d(C x)/d theta = -[(C x) x] for C <- Exp(theta) C.
+bool AnalyticImuFactor::Evaluate(double const* const* parameters, double* residuals,
+                                 double** jacobians) const {
+  const ImuPreintegration& p = m_.pre;
+  const double dt = p.dt_s(), K = dt * dt / 6.0;
+  const Eigen::Map<const Quat> q_i(parameters[0]), q_j(parameters[3]);
+  const Eigen::Map<const Vec3> v_i(parameters[1]), pos_i(parameters[2]), v_j(parameters[4]),
+      pos_j(parameters[5]);
+  const Eigen::Map<const Vec6> b(parameters[6]);
+  const Vec3 dd = b.head<3>() - p.drift0_b(), da = b.tail<3>() - p.bias0_b();
+  Mat3 dvecE_drv;
+  Eigen::RowVector3d dwE_drv;
+  const Quat E = QuatOfRotationVector(p.dR_ddrift() * dd, &dvecE_drv, &dwE_drv);
+  const Quat q_f = FrameRotation(m_.w_in_n, dt);
+  const Quat A = q_f * Quat(q_i) * Quat(p.dR());
+  const Quat q_pred = A * E;
+  const Quat e = q_pred.conjugate() * Quat(q_j);
+  const double s = e.w() < 0.0 ? -2.0 : 2.0;
+
+  const Mat3 C = Quat(q_i).toRotationMatrix(), Ct = C.transpose();
+  const Vec3 aV = C * (p.dV() + p.dV_ddrift() * dd + p.dV_dbias() * da);
+  const Vec3 aV1 = C * (p.dV1() + p.dV1_ddrift() * dd + p.dV1_dbias() * da);
+  const Vec3 aP = C * (p.dP() + p.dP_ddrift() * dd + p.dP_dbias() * da);
+  const Vec3 aP1 = C * (p.dP1() + p.dP1_ddrift() * dd + p.dP1_dbias() * da);
+  const Vec3 &g = m_.g_n, &w_in = m_.w_in_n, &w_cor = m_.w_cor_n;
+  const Vec3 dp_n = v_i * dt + g * (0.5 * dt * dt) - w_cor.cross(3.0 * v_i + g * dt + aV) * K + aP -
+                    w_in.cross(aP1);
+  const Vec3 v_pred = v_i + g * dt + aV - w_in.cross(aV1) - w_cor.cross(dp_n);
+  const Vec3 dp((pos_j(1) - pos_i(1)) * m_.m_per_rad_lon, (pos_j(0) - pos_i(0)) * m_.m_per_rad_lat,
+                pos_j(2) - pos_i(2));
+  const Vec3 ev = v_j - v_pred, ep = dp - dp_n;
+  Eigen::Matrix<double, 9, 1> r;
+  r << s * e.vec(), Ct * ev, Ct * ep;
+  StoreRowMajor(sqrt_info_ * r, residuals);
+  if (jacobians == nullptr) return true;
+
+  using Mat93 = Eigen::Matrix<double, 9, 3>;
+  const Mat3 I = Mat3::Identity();
+  const Mat3 Wc = Skew(w_cor), Wi = Skew(w_in);
+  const Mat3 G = e.w() * I - Skew(e.vec());  // d vec([1, a] e) / d a
+  const Mat3 Cpt = q_pred.toRotationMatrix().transpose();
+  Mat3 D = Mat3::Zero();  // d dp / d pos_j
+  D(0, 1) = m_.m_per_rad_lon;
+  D(1, 0) = m_.m_per_rad_lat;
+  D(2, 2) = 1.0;
+  if (jacobians[0]) {
+    const Mat3 dpn = K * Wc * Skew(aV) - Skew(aP) + Wi * Skew(aP1);
+    const Mat3 dvp = -Skew(aV) + Wi * Skew(aV1) - Wc * dpn;
+    Mat93 J;
+    J << -0.5 * s * G * Cpt * q_f.toRotationMatrix(), Ct * Skew(ev) - Ct * dvp,
+        Ct * Skew(ep) - Ct * dpn;
+    StoreQuatJacobian<9>(sqrt_info_ * J, Quat(q_i), jacobians[0]);
+  }
+  if (jacobians[1]) {
+    const Mat3 dpn = dt * I - 3.0 * K * Wc;
+    Mat93 J;
+    J << Mat3::Zero(), -Ct * (I - Wc * dpn), -Ct * dpn;
+    StoreRowMajor(sqrt_info_ * J, jacobians[1]);
+  }
+  if (jacobians[2]) {
+    Mat93 J;
+    J << Mat3::Zero(), Mat3::Zero(), -Ct * D;
+    StoreRowMajor(sqrt_info_ * J, jacobians[2]);
+  }
+  if (jacobians[3]) {
+    Mat93 J;
+    J << 0.5 * s * G * Cpt, Mat3::Zero(), Mat3::Zero();
+    StoreQuatJacobian<9>(sqrt_info_ * J, Quat(q_j), jacobians[3]);
+  }
+  if (jacobians[4]) {
+    Mat93 J;
+    J << Mat3::Zero(), Ct, Mat3::Zero();
+    StoreRowMajor(sqrt_info_ * J, jacobians[4]);
+  }
+  if (jacobians[5]) {
+    Mat93 J;
+    J << Mat3::Zero(), Mat3::Zero(), Ct * D;
+    StoreRowMajor(sqrt_info_ * J, jacobians[5]);
+  }
+  if (jacobians[6]) {
+    // e = E^-1 e0, e0 = A^-1 q_j: vec(e) = c v0 + (-w0 I + [v0 x]) u, (c, u) = E.
+    const Quat e0 = A.conjugate() * Quat(q_j);
+    const Mat3 dvec_drv = e0.vec() * dwE_drv + (-e0.w() * I + Skew(e0.vec())) * dvecE_drv;
+    Mat36 dV_db, dV1_db, dP_db, dP1_db;
+    dV_db << C * p.dV_ddrift(), C * p.dV_dbias();
+    dV1_db << C * p.dV1_ddrift(), C * p.dV1_dbias();
+    dP_db << C * p.dP_ddrift(), C * p.dP_dbias();
+    dP1_db << C * p.dP1_ddrift(), C * p.dP1_dbias();
+    const Mat36 dpn = -K * Wc * dV_db + dP_db - Wi * dP1_db;
+    const Mat36 dvp = dV_db - Wi * dV1_db - Wc * dpn;
+    Eigen::Matrix<double, 9, kBiasBlock> J;
+    J.topRows<3>() << s * dvec_drv * p.dR_ddrift(), Mat3::Zero();
+    J.middleRows<3>(3) = -Ct * dvp;
+    J.bottomRows<3>() = -Ct * dpn;
+    StoreRowMajor(sqrt_info_ * J, jacobians[6]);
+  }
+  return true;
+}
+
+AnalyticGnssVelocityFactor::AnalyticGnssVelocityFactor(const NavInterval& partial,
+                                                       const Vec3& lever_arm_b_m,
+                                                       const Eigen::Vector2d& v_en_mps,
+                                                       double sigma_v_mps)
+    : lever_b_(lever_arm_b_m),
+      w_in_n_(partial.w_in_n),
+      w_ib_b_end_(partial.w_ib_b_end),
+      z_(v_en_mps),
+      w_(Weight(sigma_v_mps)) {
+  if (!(sigma_v_mps > 0.0)) throw std::invalid_argument("GnssVelocityFactor: sigma_v not positive");
+  set_num_residuals(2);
+  mutable_parameter_block_sizes()->push_back(4);
+  mutable_parameter_block_sizes()->push_back(3);
+  const ImuPreintegration& p = partial.pre;
+  if (p.dt_s() > 0.0) {
+    auto m = std::make_unique<VelocityInterval>();
+    m->dt_s = p.dt_s();
+    m->q_dR = Quat(p.dR());
+    m->dV = p.dV();
+    m->dV1 = p.dV1();
+    m->dP = p.dP();
+    m->dP1 = p.dP1();
+    m->dR_ddrift = p.dR_ddrift();
+    m->dV_ddrift = p.dV_ddrift();
+    m->dV_dbias = p.dV_dbias();
+    m->drift0_b = p.drift0_b();
+    m->bias0_b = p.bias0_b();
+    m->w_cor_n = partial.w_cor_n;
+    m->g_n = partial.g_n;
+    interval_ = std::move(m);
+    mutable_parameter_block_sizes()->push_back(kBiasBlock);
+  }
+}
+
+bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, double* residuals,
+                                          double** jacobians) const {
+  const Eigen::Map<const Quat> q_i(parameters[0]);
+  const Eigen::Map<const Vec3> v_i(parameters[1]);
+  const Mat3 I = Mat3::Identity(), Wi = Skew(w_in_n_);
+  const Mat3 C = Quat(q_i).toRotationMatrix();
+  Vec3 v_m = v_i;
+  Mat3 C_m = C, C_f = I, dvm_dth = Mat3::Zero(), dvm_dv = I, drv_dd = Mat3::Zero();
+  Mat36 dvm_db = Mat36::Zero();
+  if (interval_) {
+    const VelocityInterval& m = *interval_;
+    const double dt = m.dt_s, K = dt * dt / 6.0;
+    const Eigen::Map<const Vec6> b(parameters[2]);
+    const Vec3 dd = b.head<3>() - m.drift0_b, da = b.tail<3>() - m.bias0_b;
+    Mat3 Jr;
+    const Mat3 E = ExpSO3(m.dR_ddrift * dd, &Jr);
+    C_f = FrameRotation(w_in_n_, dt).toRotationMatrix();
+    C_m = C_f * C * m.q_dR.toRotationMatrix() * E;
+    const Vec3 aV = C * (m.dV + m.dV_ddrift * dd + m.dV_dbias * da);
+    const Vec3 aV1 = C * m.dV1, aP = C * m.dP, aP1 = C * m.dP1;
+    const Vec3& w_cor = m.w_cor_n;
+    const Vec3 dp_n = v_i * dt + m.g_n * (0.5 * dt * dt) -
+                      w_cor.cross(3.0 * v_i + m.g_n * dt + aV) * K + aP - w_in_n_.cross(aP1);
+    v_m = v_i + m.g_n * dt + aV - w_in_n_.cross(aV1) - w_cor.cross(dp_n);
+    if (jacobians) {
+      const Mat3 Wc = Skew(w_cor);
+      const Mat3 dpn_dth = K * Wc * Skew(aV) - Skew(aP) + Wi * Skew(aP1);
+      dvm_dth = -Skew(aV) + Wi * Skew(aV1) - Wc * dpn_dth;
+      dvm_dv = I - Wc * (dt * I - 3.0 * K * Wc);
+      Mat36 daV_db;
+      daV_db << C * m.dV_ddrift, C * m.dV_dbias;
+      dvm_db = (I + K * Wc * Wc) * daV_db;
+      drv_dd = Jr * m.dR_ddrift;
+    }
+  }
+  // The antenna: v_m + C_m (w_ib_b x l) - w_in x (C_m l).
+  const Vec3 y_b = w_ib_b_end_.cross(lever_b_);
+  const Vec3 Cy = C_m * y_b, Cl = C_m * lever_b_;
+  const Vec3 v_ant = v_m + Cy - w_in_n_.cross(Cl);
+  StoreRowMajor(w_ * (v_ant.head<2>() - z_), residuals);
+  if (jacobians == nullptr) return true;
+  if (jacobians[0]) {
+    const Mat3 J = dvm_dth + (-Skew(Cy) + Wi * Skew(Cl)) * C_f;
+    StoreQuatJacobian<2>(Eigen::Matrix<double, 2, 3>(w_ * J.topRows<2>()), Quat(q_i), jacobians[0]);
+  }
+  if (jacobians[1]) StoreRowMajor(w_ * dvm_dv.topRows<2>(), jacobians[1]);
+  if (interval_ && jacobians[2]) {
+    Mat36 J = dvm_db;
+    J.leftCols<3>() += (-C_m * Skew(y_b) + Wi * C_m * Skew(lever_b_)) * drv_dd;
+    StoreRowMajor(w_ * J.topRows<2>(), jacobians[2]);
+  }
+  return true;
 }
 
 ceres::CostFunction* GnssVelocityFactor::Create(const NavInterval& partial,

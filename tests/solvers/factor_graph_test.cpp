@@ -1,13 +1,19 @@
 // The factor-graph smoother (smoother.formulation: factor_graph, issue 15): the preintegration
-// against the simulated truth and its bias Jacobians against re-integration; on the 60-minute
-// helicopter flight its agreement with the linear formulation (the exact RTS cross-check); and
-// the flights where the linear formulation struggles: a 3600 deg/h bias, MEMS-class drifts, 90
-// minutes straight and level with and without a heading prior.
+// against the simulated truth and its bias Jacobians against re-integration; the analytic
+// Jacobians of the IMU and GNSS velocity factors against their AutoDiff references and numeric
+// differentiation; on the 60-minute helicopter flight its agreement with the linear formulation
+// (the exact RTS cross-check); and the flights where the linear formulation struggles: a 3600
+// deg/h bias, MEMS-class drifts, 90 minutes straight and level with and without a heading prior.
+#include <ceres/gradient_checker.h>
+#include <ceres/manifold.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <vector>
 
+#include "driftlab/core/rotation.h"
 #include "driftlab/core/units.h"
 #include "driftlab/sim/simulator.h"
 #include "driftlab/solvers/factor_graph_smoother.h"
@@ -134,6 +140,208 @@ TEST(ImuPreintegration, BiasJacobiansMatchReintegration) {
   EXPECT_LT(rel(m.pre.dP_ddrift(), JP), 1e-3);
   EXPECT_LT(rel(m.pre.dV1_ddrift(), JV1), 1e-3);
   EXPECT_LT(rel(m.pre.dP1_ddrift(), JP1), 1e-3);
+}
+
+// The block-wise covariance propagation of ImuPreintegration::Add against the dense 9 x 9 one
+// it replaces (A P A^T + Bg Q Bg^T + Ba Q Ba^T) over 10 s of a turn.
+TEST(ImuPreintegration, CovarianceMatchesTheDensePropagation) {
+  const sim::SimOutput s = NoiseFree();
+  const double arw = 1e-6, vrw = 1e-5;
+  const std::vector<ImuIncrement> inc =
+      MakeImuIncrements(s.imu, s.initial.t_ns, s.drift_b, Vec3::Zero());
+  ImuPreintegration pre(s.drift_b, Vec3::Zero());
+  Eigen::Matrix<double, 9, 9> P = Eigen::Matrix<double, 9, 9>::Zero();
+  Mat3 dR = Mat3::Identity();
+  for (size_t k = 1000; k < 1500; ++k) {
+    const double share = k == 1000 ? 0.3 : 1.0;  // a split record as at a node
+    const double dt = inc[k].dt_s * share;
+    const Vec3 phi = inc[k].phi_b * share, u = inc[k].u_b * share;
+    Mat3 Jr;
+    const Mat3 E = ExpSO3(phi, &Jr);
+    Eigen::Matrix<double, 9, 9> A = Eigen::Matrix<double, 9, 9>::Identity();
+    A.block<3, 3>(0, 0) = E.transpose();
+    A.block<3, 3>(3, 0) = -dR * Skew(u);
+    A.block<3, 3>(6, 0) = -0.5 * dt * dR * Skew(u);
+    A.block<3, 3>(6, 3) = dt * Mat3::Identity();
+    Eigen::Matrix<double, 9, 3> Bg = Eigen::Matrix<double, 9, 3>::Zero(), Ba = Bg;
+    Bg.block<3, 3>(0, 0) = Jr;
+    Ba.block<3, 3>(3, 0) = dR;
+    Ba.block<3, 3>(6, 0) = 0.5 * dt * dR;
+    P = A * P * A.transpose() + arw * arw * dt * Bg * Bg.transpose() +
+        vrw * vrw * dt * Ba * Ba.transpose();
+    dR = dR * E;
+    pre.Add(inc[k], share, arw, vrw);
+  }
+  const double err = (pre.covariance() - P).norm() / P.norm();
+  std::printf("covariance, block-wise against dense: relative difference %.2g\n", err);
+  EXPECT_LT(err, 1e-12);
+}
+
+// --- analytic Jacobians of the IMU and GNSS velocity factors ---
+
+/// The tangent-space Jacobians (J_ambient x PlusJacobian) of a cost function at a point.
+std::vector<Eigen::MatrixXd> TangentJacobians(const ceres::CostFunction& f,
+                                              const std::vector<const double*>& params,
+                                              const std::vector<const ceres::Manifold*>& man) {
+  const int rows = f.num_residuals();
+  const std::vector<int32_t>& sizes = f.parameter_block_sizes();
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> amb;
+  std::vector<double*> jp;
+  for (const int32_t s : sizes) amb.emplace_back(rows, s);
+  for (auto& a : amb) jp.push_back(a.data());
+  Eigen::VectorXd r(rows);
+  EXPECT_TRUE(f.Evaluate(params.data(), r.data(), jp.data()));
+  std::vector<Eigen::MatrixXd> out;
+  for (size_t b = 0; b < sizes.size(); ++b) {
+    if (man[b] == nullptr) {
+      out.emplace_back(amb[b]);
+      continue;
+    }
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> P(man[b]->AmbientSize(),
+                                                                             man[b]->TangentSize());
+    man[b]->PlusJacobian(params[b], P.data());
+    out.emplace_back(amb[b] * P);
+  }
+  return out;
+}
+
+/// Row by row against the row's largest entry (the whitened rows hold entries of 1e6 and more,
+/// where central differences leave ~1e-10 of round-off on the zeros): max relative error.
+double RowRelativeError(const Eigen::MatrixXd& J, const Eigen::MatrixXd& ref) {
+  double worst = 0.0;
+  for (int r = 0; r < J.rows(); ++r) {
+    const double scale = std::max(1e-12, ref.row(r).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (J.row(r) - ref.row(r)).cwiseAbs().maxCoeff() / scale);
+  }
+  return worst;
+}
+
+/// A point of the 1-s interval (truth[i], truth[j]) away from the truth: the residuals are
+/// not zero, the bias is off its linearisation point.
+struct FactorPoint {
+  double q_i[4], v_i[3], p_i[3], q_j[4], v_j[3], p_j[3], b[kBiasBlock];
+};
+
+FactorPoint PointNear(const NavState& a, const NavState& b, const Vec3& drift0_b) {
+  FactorPoint x;
+  const Quat qa = QuatExp(Vec3(2e-3, -1e-3, 3e-3)) * a.q_n_b;
+  const Quat qb = QuatExp(Vec3(-1e-3, 2e-3, 1e-3)) * b.q_n_b;
+  const Quat* q[2] = {&qa, &qb};
+  double* qo[2] = {x.q_i, x.q_j};
+  for (int k = 0; k < 2; ++k) {
+    qo[k][0] = q[k]->x();
+    qo[k][1] = q[k]->y();
+    qo[k][2] = q[k]->z();
+    qo[k][3] = q[k]->w();
+  }
+  for (int i = 0; i < 3; ++i) {
+    x.v_i[i] = a.v_n(i) + 0.1 * (i + 1);
+    x.v_j[i] = b.v_n(i) - 0.05 * (i + 1);
+  }
+  x.p_i[0] = a.lat_rad + 1e-6;
+  x.p_i[1] = a.lon_rad - 2e-6;
+  x.p_i[2] = a.h_m + 3.0;
+  x.p_j[0] = b.lat_rad - 1e-6;
+  x.p_j[1] = b.lon_rad + 1e-6;
+  x.p_j[2] = b.h_m - 2.0;
+  const Vec3 dd(3e-5, -2e-5, 4e-5);  // rad/s: 6 to 8 deg/h off the linearisation point
+  for (int i = 0; i < 3; ++i) {
+    x.b[i] = drift0_b(i) + dd(i);
+    x.b[3 + i] = i < 2 ? 2e-3 * (i + 1) : 0.0;  // m/s^2
+  }
+  return x;
+}
+
+TEST(FactorGraphFactors, AnalyticImuFactorMatchesAutoDiffAndNumericDifferentiation) {
+  const sim::SimOutput s = NoiseFree();
+  ceres::EigenQuaternionManifold qm;
+  const std::vector<const ceres::Manifold*> man = {&qm,     nullptr, nullptr, &qm,
+                                                   nullptr, nullptr, nullptr};
+  for (const size_t i : {2000u, 3500u}) {
+    const size_t j = i + 10;  // 1 s
+    const NavInterval m = Preintegrate(s, i, j, s.drift_b);
+    const FactorPoint x = PointNear(s.truth[i], s.truth[j], s.drift_b);
+    const std::vector<const double*> params = {x.q_i, x.v_i, x.p_i, x.q_j, x.v_j, x.p_j, x.b};
+    const std::unique_ptr<ceres::CostFunction> ad(ImuFactor::Create(m));
+    const std::unique_ptr<ceres::CostFunction> an(AnalyticImuFactor::Create(m));
+    Eigen::Matrix<double, 9, 1> r_ad, r_an;
+    ASSERT_TRUE(ad->Evaluate(params.data(), r_ad.data(), nullptr));
+    ASSERT_TRUE(an->Evaluate(params.data(), r_an.data(), nullptr));
+    EXPECT_LT((r_an - r_ad).norm(), 1e-9 * r_ad.norm()) << r_an.transpose() << "\n"
+                                                        << r_ad.transpose();
+    const std::vector<Eigen::MatrixXd> J_ad = TangentJacobians(*ad, params, man);
+    const std::vector<Eigen::MatrixXd> J_an = TangentJacobians(*an, params, man);
+    for (size_t b = 0; b < J_ad.size(); ++b) {
+      const double err = RowRelativeError(J_an[b], J_ad[b]);
+      std::printf("IMU factor at %zu, block %zu: analytic vs AutoDiff %.2g\n", i, b, err);
+      EXPECT_LT(err, 1e-9) << "block " << b << "\n" << J_an[b] << "\n\n" << J_ad[b];
+    }
+    ceres::NumericDiffOptions nd;
+    const ceres::GradientChecker checker(an.get(), &man, nd);
+    ceres::GradientChecker::ProbeResults res;
+    checker.Probe(params.data(), 1e-6, &res);
+    ASSERT_TRUE(res.return_value);
+    for (size_t b = 0; b < params.size(); ++b) {
+      const double err = RowRelativeError(res.local_jacobians[b], res.local_numeric_jacobians[b]);
+      std::printf("IMU factor at %zu, block %zu: analytic vs numeric %.2g\n", i, b, err);
+      EXPECT_LT(err, 1e-5) << "block " << b;
+    }
+  }
+}
+
+TEST(FactorGraphFactors, SlimGnssVelocityFactorMatchesTheFullOne) {
+  const sim::SimOutput s = NoiseFree();
+  ceres::EigenQuaternionManifold qm;
+  const Vec3 lever(0.4, 1.2, -0.3);
+  const double sigma = 0.05;
+  for (const size_t i : {2000u, 3500u}) {
+    for (const size_t j : {i, i + 9}) {  // at the node; 0.9 s after it
+      NavInterval m = Preintegrate(s, i, j, s.drift_b);
+      m.w_ib_b_end = Vec3(0.05, -0.02, 0.3);
+      const FactorPoint x = PointNear(s.truth[i], s.truth[j], s.drift_b);
+      const Eigen::Vector2d z = s.truth[j].v_n.head<2>() + Eigen::Vector2d(0.02, -0.03);
+      const std::unique_ptr<ceres::CostFunction> ad(
+          GnssVelocityFactor::Create(m, lever, z, Eigen::Matrix2d::Identity() * sigma * sigma));
+      const AnalyticGnssVelocityFactor an(m, lever, z, sigma);
+      EXPECT_EQ(an.has_bias_block(), j > i);
+      const std::vector<const double*> params = {x.q_i, x.v_i, x.b};
+      const std::vector<const ceres::Manifold*> man = {&qm, nullptr, nullptr};
+      Eigen::Vector2d r_ad, r_an;
+      ASSERT_TRUE(ad->Evaluate(params.data(), r_ad.data(), nullptr));
+      ASSERT_TRUE(an.Evaluate(params.data(), r_an.data(), nullptr));
+      // The terms left out (the bias Jacobians of dV1, dP, dP1, which enter through the frame
+      // rates |w| ~ 1e-4 rad/s): 7e-6 sigma here, with the bias 8 deg/h off its linearisation
+      // point (where an outer pass would already redo the preintegration).
+      std::printf("GNSS factor %zu-%zu: residual difference %.2g sigma\n", i, j,
+                  (r_an - r_ad).norm());
+      EXPECT_LT((r_an - r_ad).norm(), 2e-5);
+      const size_t nb = an.has_bias_block() ? 3 : 2;
+      const std::vector<const double*> p(params.begin(), params.begin() + nb);
+      const std::vector<const ceres::Manifold*> mm(man.begin(), man.begin() + nb);
+      const std::vector<Eigen::MatrixXd> J_ad = TangentJacobians(*ad, params, man);
+      const std::vector<Eigen::MatrixXd> J_an = TangentJacobians(an, p, mm);
+      for (size_t b = 0; b < nb; ++b) {
+        const double err = RowRelativeError(J_an[b], J_ad[b]);
+        std::printf("GNSS factor %zu-%zu, block %zu: analytic vs AutoDiff %.2g\n", i, j, b, err);
+        // The bias block: the same left-out terms, relative ~|w| dt (8e-5 measured); a wrong
+        // term would be O(1).
+        EXPECT_LT(err, b == 2 ? 3e-4 : 1e-6) << "block " << b << "\n"
+                                             << J_an[b] << "\n\n"
+                                             << J_ad[b];
+      }
+      if (nb == 2) EXPECT_EQ(J_ad[2].norm(), 0.0);  // at the node the bias does not enter
+      ceres::NumericDiffOptions nd;
+      const ceres::GradientChecker checker(&an, &mm, nd);
+      ceres::GradientChecker::ProbeResults res;
+      checker.Probe(p.data(), 1e-6, &res);
+      ASSERT_TRUE(res.return_value);
+      for (size_t b = 0; b < nb; ++b) {
+        const double err = RowRelativeError(res.local_jacobians[b], res.local_numeric_jacobians[b]);
+        std::printf("GNSS factor %zu-%zu, block %zu: analytic vs numeric %.2g\n", i, j, b, err);
+        EXPECT_LT(err, 1e-6) << "block " << b;
+      }
+    }
+  }
 }
 
 // --- whole flights ---

@@ -4,14 +4,17 @@
 //   bias   (6, [drift_b rad/s; accel_bias_b m/s^2], a ceres::SubsetManifold holds the parts
 //           that are not estimated).
 // Each residual is a functor with a templated operator() (differentiated by ceres::AutoDiff:
-// the preintegration's bias Jacobians are first-order constants, everything else is exact).
+// the preintegration's bias Jacobians are first-order constants, everything else is exact); the
+// IMU and GNSS velocity factors also have analytic versions, which the graph uses.
 #pragma once
 
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/rotation.h>
+#include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 
 #include "driftlab/solvers/imu_preintegration.h"
 
@@ -137,6 +140,64 @@ class GnssVelocityFactor {
   const Vec3 lever_b_;
   const Eigen::Vector2d z_;
   const Eigen::Matrix2d sqrt_info_;
+};
+
+// --- the factors the graph uses: analytic Jacobians ---------------------------------------
+// ImuFactor and GnssVelocityFactor above are their AutoDiff references (tests/solvers/
+// factor_graph_test.cpp compares the two and checks both against numeric differentiation).
+// Quaternion blocks: the Jacobian in the tangent delta of ceres::EigenQuaternionManifold
+// (q <- [cos|delta|, sin|delta| delta/|delta|] q, a navigation-frame rotation by 2 delta) is
+// J_delta = 2 J_theta (theta the rotation vector of C <- Exp(theta) C); Ceres multiplies the
+// ambient Jacobian by the manifold's PlusJacobian P (4 x 3, P^T P = I at a unit quaternion), so
+// the ambient Jacobian returned is J_delta P^T.
+
+/// The IMU factor (the residual of ImuFactor) with analytic Jacobians.
+class AnalyticImuFactor final : public ceres::SizedCostFunction<9, 4, 3, 3, 4, 3, 3, kBiasBlock> {
+ public:
+  AnalyticImuFactor(const NavInterval& m, const Eigen::Matrix<double, 9, 9>& sqrt_info)
+      : m_(m), sqrt_info_(sqrt_info) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+  /// The same weight as ImuFactor::Create.
+  static ceres::CostFunction* Create(const NavInterval& m);
+
+ private:
+  const NavInterval m_;
+  const Eigen::Matrix<double, 9, 9> sqrt_info_;
+};
+
+/// What a GNSS velocity factor keeps of its partial interval (t_i, t_m] (448 bytes, against
+/// 1.6 kB for a NavInterval with its covariance): the increments, the first-order drift
+/// Jacobians of dR and dV and the accelerometer-bias Jacobian of dV. The bias Jacobians of dV1,
+/// dP and dP1 enter the velocity only through the navigation-frame rates (|w| < 2e-4 rad/s at
+/// aircraft speeds): over a 1-s interval they move it by under 1e-9 m/s per 1e-5 rad/s of drift
+/// change, and are left out (test: FactorGraphFactors.SlimGnssVelocityFactorMatchesTheFullOne).
+struct VelocityInterval {
+  double dt_s = 0.0;
+  Quat q_dR = Quat::Identity();
+  Vec3 dV = Vec3::Zero(), dV1 = Vec3::Zero(), dP = Vec3::Zero(), dP1 = Vec3::Zero();
+  Mat3 dR_ddrift = Mat3::Zero(), dV_ddrift = Mat3::Zero(), dV_dbias = Mat3::Zero();
+  Vec3 drift0_b = Vec3::Zero(), bias0_b = Vec3::Zero();
+  Vec3 w_cor_n = Vec3::Zero(), g_n = Vec3::Zero();
+};
+
+/// GNSS velocity at its time of validity with analytic Jacobians: the residual of
+/// GnssVelocityFactor (up to the terms VelocityInterval leaves out). An epoch at its node
+/// (empty partial interval) is a factor on (q_i, v_i) only: its velocity does not depend on the
+/// bias; otherwise the parameter blocks are (q_i, v_i, bias).
+class AnalyticGnssVelocityFactor final : public ceres::CostFunction {
+ public:
+  AnalyticGnssVelocityFactor(const NavInterval& partial, const Vec3& lever_arm_b_m,
+                             const Eigen::Vector2d& v_en_mps, double sigma_v_mps);
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+  bool has_bias_block() const { return interval_ != nullptr; }
+
+ private:
+  std::unique_ptr<const VelocityInterval> interval_;  ///< null at the node
+  const Vec3 lever_b_, w_in_n_, w_ib_b_end_;
+  const Eigen::Vector2d z_;
+  const double w_;
 };
 
 /// GNSS position of the antenna at a node: kRows = 3 (east, north, up) or 1 (height only):
