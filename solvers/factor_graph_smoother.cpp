@@ -83,21 +83,25 @@ void PlaceNodes(const Flight& flight, const SmootherOptions& o, std::vector<Node
 }
 
 /// Walks the IMU records and preintegrates (t_a, t_b]; the cursor is the record that holds
-/// t_a (records are (t_{k-1}, t_k]).
+/// t_a (records are (t_{k-1}, t_k]). The increments at the linearisation point are made as the
+/// walk reaches them (MakeImuIncrement), not held for the whole flight.
 class Integrator {
  public:
-  Integrator(const Flight& f, const std::vector<ImuIncrement>& inc, double arw, double vrw)
-      : f_(f), inc_(inc), arw_(arw), vrw_(vrw) {}
+  Integrator(const Flight& f, const Vec3& drift0_b, const Vec3& bias0_b, double arw, double vrw)
+      : f_(f), drift0_b_(drift0_b), bias0_b_(bias0_b), arw_(arw), vrw_(vrw) {}
   TimeNs Start(size_t k) const { return k == 0 ? f_.initial.t_ns : f_.imu[k - 1].t_ns; }
   /// Advances *k to the record that holds t_b.
   void Integrate(TimeNs t_a, TimeNs t_b, size_t* k, NavInterval* m) const {
-    while (*k < inc_.size() && f_.imu[*k].t_ns <= t_a) ++*k;
-    size_t last = std::min(*k, inc_.size() - 1);
-    while (*k < inc_.size() && Start(*k) < t_b) {
+    const size_t n = f_.imu.size();
+    while (*k < n && f_.imu[*k].t_ns <= t_a) ++*k;
+    size_t last = std::min(*k, n - 1);
+    ImuIncrement inc = Inc(last);
+    while (*k < n && Start(*k) < t_b) {
       const TimeNs s = Start(*k), e = f_.imu[*k].t_ns;
       const double share =
           static_cast<double>(std::min(e, t_b) - std::max(s, t_a)) / static_cast<double>(e - s);
-      m->pre.Add(inc_[*k], share, arw_, vrw_);
+      if (*k != last) inc = Inc(*k);
+      m->pre.Add(inc, share, arw_, vrw_);
       last = *k;
       if (e <= t_b) {
         ++*k;
@@ -105,19 +109,22 @@ class Integrator {
         break;
       }
     }
-    m->w_ib_b_end = inc_[last].w_ib_b();
+    m->w_ib_b_end = inc.w_ib_b();
   }
   /// The corrected body rate at t (the record that holds it).
   Vec3 RateAt(TimeNs t) const {
     const auto it = std::lower_bound(f_.imu.begin(), f_.imu.end(), t,
                                      [](const ImuSample& s, TimeNs x) { return s.t_ns < x; });
-    const size_t k = std::min<size_t>(it - f_.imu.begin(), inc_.size() - 1);
-    return inc_[k].w_ib_b();
+    const size_t k = std::min<size_t>(it - f_.imu.begin(), f_.imu.size() - 1);
+    return Inc(k).w_ib_b();
   }
 
  private:
+  ImuIncrement Inc(size_t k) const {
+    return MakeImuIncrement(f_.imu, k, f_.initial.t_ns, drift0_b_, bias0_b_);
+  }
   const Flight& f_;
-  const std::vector<ImuIncrement>& inc_;
+  const Vec3 drift0_b_, bias0_b_;
   double arw_, vrw_;
 };
 
@@ -266,54 +273,64 @@ class Graph {
   /// Information of [node_0; bias tangent] with nodes 1..N eliminated (the graph is a chain
   /// with one border block), from J^T J at the solution with the robust weights applied.
   Eigen::MatrixXd MarginalInformation() const {
-    ceres::Problem::EvaluateOptions eo;
-    const size_t n = nodes_.size();
-    for (size_t i = 0; i < n; ++i) {
-      eo.parameter_blocks.push_back(const_cast<double*>(&q_[4 * i]));
-      eo.parameter_blocks.push_back(const_cast<double*>(&v_[3 * i]));
-      eo.parameter_blocks.push_back(const_cast<double*>(&p_[3 * i]));
-    }
-    eo.parameter_blocks.push_back(const_cast<double*>(b_));
-    eo.apply_loss_function = true;
-    ceres::CRSMatrix J;
-    problem_->Evaluate(eo, nullptr, nullptr, nullptr, &J);
+    // Residual block by residual block (tangent-space Jacobians, robust weights applied): no
+    // Jacobian of the whole problem in memory.
     const int kc = bias_tangent();
-    const int nb = static_cast<int>(n);
-    const int c0 = kNodeTangent * nb;
-    if (J.num_cols != c0 + kc)
-      throw std::logic_error("smoother: unexpected Jacobian width " + std::to_string(J.num_cols));
+    const int nb = static_cast<int>(nodes_.size());
     using MatN = Eigen::Matrix<double, kNodeTangent, kNodeTangent>;
     using MatC = Eigen::Matrix<double, kNodeTangent, Eigen::Dynamic, 0, kNodeTangent, 5>;
     std::vector<MatN> D(nb, MatN::Zero()), O(nb, MatN::Zero());
     std::vector<MatC> C(nb, MatC::Zero(kNodeTangent, kc));
     Eigen::MatrixXd N_cc = Eigen::MatrixXd::Zero(kc, kc);
-    Eigen::Matrix<double, 2 * kNodeTangent + 5, 1> v;
-    for (int r = 0; r < J.num_rows; ++r) {
-      v.setZero();
+    std::vector<ceres::ResidualBlockId> ids;
+    problem_->GetResidualBlocks(&ids);
+    std::vector<double*> blocks;
+    constexpr int kMaxRows = 9;
+    using RowJ = Eigen::Matrix<double, kMaxRows, Eigen::Dynamic, Eigen::RowMajor, kMaxRows, 5>;
+    std::vector<RowJ> jac(8);
+    Eigen::Matrix<double, kMaxRows, 2 * kNodeTangent + 5> v;
+    double residuals[kMaxRows];
+    for (const ceres::ResidualBlockId id : ids) {
+      blocks.clear();
+      problem_->GetParameterBlocksForResidualBlock(id, &blocks);
+      const int rows = problem_->GetCostFunctionForResidualBlock(id)->num_residuals();
+      if (rows > kMaxRows || blocks.size() > jac.size())
+        throw std::logic_error("smoother: unexpected residual block");
+      // Node of each block (or -1: the bias) and its column in the node's tangent.
       int a = -1;
-      for (int p = J.rows[r]; p < J.rows[r + 1]; ++p) {
-        const int col = J.cols[p];
-        if (col >= c0) {
-          v(2 * kNodeTangent + col - c0) = J.values[p];
-        } else {
-          if (a < 0) a = col / kNodeTangent;
-          const int rel = col - kNodeTangent * a;
-          if (rel >= 2 * kNodeTangent)
-            throw std::logic_error("smoother: a factor spans non-adjacent nodes");
-          v(rel) = J.values[p];
+      for (double* p : blocks)
+        if (p != b_) {
+          const int node = NodeOf(p);
+          a = a < 0 ? node : std::min(a, node);
         }
+      double* jp[8] = {nullptr};
+      for (size_t b = 0; b < blocks.size(); ++b) {
+        jac[b].resize(rows, blocks[b] == b_ ? kc : 3);
+        jp[b] = jac[b].data();
       }
-      const Eigen::Matrix<double, kNodeTangent, 1> va = v.head<kNodeTangent>(),
-                                                   vb = v.segment<kNodeTangent>(kNodeTangent);
-      const Eigen::VectorXd vc = v.segment(2 * kNodeTangent, kc);
-      N_cc += vc * vc.transpose();
+      problem_->EvaluateResidualBlock(id, true, nullptr, residuals, jp);
+      v.setZero();
+      for (size_t b = 0; b < blocks.size(); ++b) {
+        double* p = blocks[b];
+        if (p == b_) {
+          v.block(0, 2 * kNodeTangent, rows, kc) = jac[b];
+          continue;
+        }
+        const int rel = NodeOf(p) - a;
+        if (rel > 1) throw std::logic_error("smoother: a factor spans non-adjacent nodes");
+        v.block(0, kNodeTangent * rel + ColumnOf(p), rows, 3) = jac[b];
+      }
+      const auto va = v.topLeftCorner(rows, kNodeTangent);
+      const auto vb = v.block(0, kNodeTangent, rows, kNodeTangent);
+      const auto vc = v.block(0, 2 * kNodeTangent, rows, kc);
+      N_cc += vc.transpose() * vc;
       if (a < 0) continue;
-      D[a] += va * va.transpose();
-      C[a] += va * vc.transpose();
+      D[a] += va.transpose() * va;
+      C[a] += va.transpose() * vc;
       if (a + 1 < nb) {
-        D[a + 1] += vb * vb.transpose();
-        O[a] += va * vb.transpose();
-        C[a + 1] += vb * vc.transpose();
+        D[a + 1] += vb.transpose() * vb;
+        O[a] += va.transpose() * vb;
+        C[a + 1] += vb.transpose() * vc;
       }
     }
     for (int k = nb - 1; k >= 1; --k) {
@@ -357,7 +374,7 @@ class Graph {
     std::vector<std::pair<size_t, Eigen::Vector2d>> out;
     out.reserve(gnss_factors_.size());
     for (const GnssFactorRef& g : gnss_factors_) {
-      const double* params[3] = {&q_[4 * g.node], &v_[3 * g.node], b_};
+      const double* params[3] = {&q_[4 * g.node], &v_[3 * g.node], b_};  // (q, v) at a node
       Eigen::Vector2d r;
       g.cost->Evaluate(params, r.data(), nullptr);
       // r = R^-1/2 (v - z): back to m/s with R^1/2 = sigma I.
@@ -374,6 +391,18 @@ class Graph {
     const ceres::CostFunction* cost;
   };
 
+  /// The node of a node parameter block, and its first column in the node's tangent.
+  int NodeOf(const double* p) const {
+    if (p >= q_.data() && p < q_.data() + q_.size()) return static_cast<int>((p - q_.data()) / 4);
+    if (p >= v_.data() && p < v_.data() + v_.size()) return static_cast<int>((p - v_.data()) / 3);
+    return static_cast<int>((p - p_.data()) / 3);
+  }
+  int ColumnOf(const double* p) const {
+    if (p >= q_.data() && p < q_.data() + q_.size()) return 0;
+    if (p >= v_.data() && p < v_.data() + v_.size()) return 3;
+    return 6;
+  }
+
   void SetNode(size_t i, const NavState& s) {
     q_[4 * i] = s.q_n_b.x();
     q_[4 * i + 1] = s.q_n_b.y();
@@ -389,11 +418,9 @@ class Graph {
   void Build(const std::vector<NavState>& states) {
     const SmootherOptions& o = o_;
     const Vec6 bias = Bias();
-    const std::vector<ImuIncrement> inc =
-        MakeImuIncrements(flight_.imu, flight_.initial.t_ns, bias.head<3>(), bias.tail<3>());
     const double arw = o.arw_deg_per_sqrt_h * units::kDegPerSqrtHourToRadPerSqrtSec;
     const double vrw = o.vrw_mps_per_sqrt_h * units::kMpsPerSqrtHourToMpsPerSqrtSec;
-    const Integrator integ(flight_, inc, arw, vrw);
+    const Integrator integ(flight_, bias.head<3>(), bias.tail<3>(), arw, vrw);
     loss_ = MakeLoss(o);
     ceres::Problem::Options po;
     po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -430,9 +457,12 @@ class Graph {
     const Vec3& lever = flight_.model.lever_arm_b_m;
     auto add_velocity = [&](size_t node, size_t g, const NavInterval& m) {
       const GnssSample& s = flight_.gnss[g];
-      const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * s.sigma_v_mps * s.sigma_v_mps;
-      ceres::CostFunction* f = GnssVelocityFactor::Create(m, lever, s.v_n.head<2>(), R);
-      problem_->AddResidualBlock(f, loss_.get(), &q_[4 * node], &v_[3 * node], b_);
+      auto* f = new AnalyticGnssVelocityFactor(m, lever, s.v_n.head<2>(), s.sigma_v_mps);
+      if (f->has_bias_block()) {
+        problem_->AddResidualBlock(f, loss_.get(), &q_[4 * node], &v_[3 * node], b_);
+      } else {
+        problem_->AddResidualBlock(f, loss_.get(), &q_[4 * node], &v_[3 * node]);
+      }
       gnss_factors_.push_back({node, g, f});
     };
 
@@ -453,8 +483,9 @@ class Graph {
       }
       integ.Integrate(t_a, nodes_[i + 1].t_ns, &k, &m);
       longest_s_ = std::max(longest_s_, m.pre.dt_s());
-      problem_->AddResidualBlock(ImuFactor::Create(m), nullptr, &q_[4 * i], &v_[3 * i], &p_[3 * i],
-                                 &q_[4 * (i + 1)], &v_[3 * (i + 1)], &p_[3 * (i + 1)], b_);
+      problem_->AddResidualBlock(AnalyticImuFactor::Create(m), nullptr, &q_[4 * i], &v_[3 * i],
+                                 &p_[3 * i], &q_[4 * (i + 1)], &v_[3 * (i + 1)], &p_[3 * (i + 1)],
+                                 b_);
     }
     // GNSS epochs after the last node.
     for (; oi < offsets_.size(); ++oi) {

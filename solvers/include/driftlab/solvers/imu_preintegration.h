@@ -75,8 +75,14 @@ class ImuPreintegration {
   Eigen::Matrix<double, 9, 9> cov_ = Eigen::Matrix<double, 9, 9>::Zero();
 };
 
-/// The increments of every IMU record of a flight at the linearisation point (drift0_b,
-/// bias0_b), with the mechanization's two-sample coning and sculling (ins/strapdown.h).
+/// The increment of IMU record k (over (t_{k-1}, t_k], t_{-1} = t0_ns) at the linearisation
+/// point (drift0_b, bias0_b), with the mechanization's two-sample coning and sculling
+/// (ins/strapdown.h) from record k - 1. Computed on demand, so a pass over a long flight holds
+/// no copy of its records.
+ImuIncrement MakeImuIncrement(const std::vector<ImuSample>& imu, size_t k, TimeNs t0_ns,
+                              const Vec3& drift0_b, const Vec3& bias0_b);
+
+/// The increments of every IMU record of a flight (MakeImuIncrement of each).
 std::vector<ImuIncrement> MakeImuIncrements(const std::vector<ImuSample>& imu, TimeNs t0_ns,
                                             const Vec3& drift0_b, const Vec3& bias0_b);
 
