@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "driftlab/core/earth.h"
 #include "driftlab/core/rotation.h"
 #include "driftlab/core/units.h"
 #include "driftlab/sim/simulator.h"
@@ -463,6 +464,90 @@ TEST(FactorGraphSmoother, MemsFlightInAtMostFiveIterations) {
     EXPECT_LT(std::abs(fg.estimate.drift_b(i) - sim.drift_b(i)), 2.0 * fg.estimate.sigma_b(i))
         << "axis " << i;
   }
+}
+
+// Horizontal accelerometer biases of 300 and -200 micro-g on the 60-minute helicopter flight
+// (nodes once a second): the drift-only fit (8 states in the Kalman filter's terms) takes them
+// for drift and tilt and is off by 8 of its sigmas on x and z; with accel_bias_states the drifts
+// and the biases are found within 2 sigma. (At 50 / -30 micro-g the drift-only fit is still
+// within 1.4 sigma on this flight: not a test of anything.)
+TEST(FactorGraphSmoother, AccelBiasStatesFindThreeHundredAndMinusTwoHundredMicroG) {
+  constexpr double kMicroG = 9.80665e-6;  // m/s^2
+  sim::Scenario sc = test::HeliScenario();
+  sc.imu.rate_hz = 50;
+  const Vec3 accel_bias_b(300.0 * kMicroG, -200.0 * kMicroG, 0.0);
+  sc.imu.accel_bias_mps2 = accel_bias_b;
+  const sim::SimOutput sim = sim::Simulate(sc, {});
+  const Flight flight = sim::ToFlight(sim);
+  SmootherOptions o = FactorGraph(test::SmootherNoiseOf(sc));
+  o.prior_heading_sigma_deg = 0.5;
+  o.node_interval_s = 1.0;
+  const SmootherRun biased = RunSmoother(flight, o);
+  o.accel_bias_states = true;
+  const SmootherRun fit = RunSmoother(flight, o);
+  Print("accel biases 300 / -200 micro-g, drift only", biased, sim.drift_b);
+  Print("accel biases 300 / -200 micro-g, accel_bias_states", fit, sim.drift_b);
+  ASSERT_TRUE(biased.converged);
+  ASSERT_TRUE(fit.converged);
+  const Vec3 z_biased =
+      (biased.estimate.drift_b - sim.drift_b).cwiseQuotient(biased.estimate.sigma_b);
+  EXPECT_GT(z_biased.cwiseAbs().maxCoeff(), 5.0);  // visibly off
+  for (int i = 0; i < 3; ++i)
+    EXPECT_LT(std::abs(fit.estimate.drift_b(i) - sim.drift_b(i)), 2.0 * fit.estimate.sigma_b(i))
+        << "axis " << i;
+  const Eigen::Vector2d b(Figure(fit.estimate, "accel_bias_x_mps2"),
+                          Figure(fit.estimate, "accel_bias_y_mps2"));
+  const Eigen::Vector2d sb(Figure(fit.estimate, "accel_bias_x_sigma_mps2"),
+                           Figure(fit.estimate, "accel_bias_y_sigma_mps2"));
+  std::printf("accel bias [%.1f %.1f] +/- [%.1f %.1f] micro-g (truth [300 -200])\n",
+              b.x() / kMicroG, b.y() / kMicroG, sb.x() / kMicroG, sb.y() / kMicroG);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT(std::abs(b(i) - accel_bias_b(i)), 2.0 * sb(i)) << "axis " << i;
+    EXPECT_LT(sb(i), 10.0 * kMicroG) << "axis " << i;  // determined: 3.3 and 3.6 measured
+  }
+}
+
+// use_gnss_position: the fixes (1 m, 10 Hz) tie the nodes' horizontal position, which without
+// them follows only the integrated velocity from the first node's prior (1.08 m off at worst
+// over the hour, against 0.26 m with the fixes). The drifts stay within 2 sigma either way. No
+// lever arm: the simulator puts the lever arm into the GNSS height but not into lat/lon.
+TEST(FactorGraphSmoother, GnssPositionFactorsTieTheNodesToTheFixes) {
+  sim::Scenario sc = test::HeliScenario();
+  sc.imu.rate_hz = 50;
+  const sim::SimOutput sim = sim::Simulate(sc, {});
+  const Flight flight = sim::ToFlight(sim);
+  SmootherOptions o = FactorGraph(test::SmootherNoiseOf(sc));
+  o.prior_heading_sigma_deg = 0.5;
+  o.node_interval_s = 1.0;
+  const SmootherRun vel = RunSmoother(flight, o);
+  o.use_gnss_position = true;
+  const SmootherRun pos = RunSmoother(flight, o);
+  Print("velocity and height", vel, sim.drift_b);
+  Print("use_gnss_position", pos, sim.drift_b);
+  ASSERT_TRUE(vel.converged);
+  ASSERT_TRUE(pos.converged);
+  auto max_horizontal_m = [&](const SmootherRun& r) {
+    double worst = 0.0;
+    size_t k = 0;
+    for (const NavState& n : r.nodes) {
+      while (k + 1 < sim.truth.size() && sim.truth[k].t_ns < n.t_ns) ++k;
+      const NavState& t = sim.truth[k];
+      const earth::Radii rad = earth::RadiiAt(t.lat_rad);
+      const double de = (n.lon_rad - t.lon_rad) * (rad.R_N + t.h_m) * std::cos(t.lat_rad);
+      const double dn = (n.lat_rad - t.lat_rad) * (rad.R_M + t.h_m);
+      worst = std::max(worst, std::hypot(de, dn));
+    }
+    return worst;
+  };
+  const double e_vel = max_horizontal_m(vel), e_pos = max_horizontal_m(pos);
+  std::printf("max horizontal node error: velocity only %.2f m, with position %.2f m\n", e_vel,
+              e_pos);
+  EXPECT_LT(e_pos, 0.5);          // half the fixes' sigma
+  EXPECT_GT(e_vel, 2.0 * e_pos);  // the fixes are what ties them
+  for (const SmootherRun* r : {&vel, &pos})
+    for (int i = 0; i < 3; ++i)
+      EXPECT_LT(std::abs(r->estimate.drift_b(i) - sim.drift_b(i)), 2.0 * r->estimate.sigma_b(i))
+          << "axis " << i;
 }
 
 class FactorGraphStraight : public ::testing::Test {
