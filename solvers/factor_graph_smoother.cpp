@@ -457,7 +457,8 @@ class Graph {
     const Vec3& lever = flight_.model.lever_arm_b_m;
     auto add_velocity = [&](size_t node, size_t g, const NavInterval& m) {
       const GnssSample& s = flight_.gnss[g];
-      auto* f = new AnalyticGnssVelocityFactor(m, lever, s.v_n.head<2>(), s.sigma_v_mps);
+      auto* f = new AnalyticGnssVelocityFactor(m, lever, s.v_n.head<2>(), s.sigma_v_mps,
+                                               o.accel_bias_states);
       if (f->has_bias_block()) {
         problem_->AddResidualBlock(f, loss_.get(), &q_[4 * node], &v_[3 * node], b_);
       } else {

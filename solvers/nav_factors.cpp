@@ -198,33 +198,33 @@ bool AnalyticImuFactor::Evaluate(double const* const* parameters, double* residu
 AnalyticGnssVelocityFactor::AnalyticGnssVelocityFactor(const NavInterval& partial,
                                                        const Vec3& lever_arm_b_m,
                                                        const Eigen::Vector2d& v_en_mps,
-                                                       double sigma_v_mps)
-    : lever_b_(lever_arm_b_m),
-      w_in_n_(partial.w_in_n),
-      w_ib_b_end_(partial.w_ib_b_end),
-      z_(v_en_mps),
-      w_(Weight(sigma_v_mps)) {
+                                                       double sigma_v_mps, bool accel_bias_states)
+    : w_in_n_(partial.w_in_n), z_(v_en_mps), w_(Weight(sigma_v_mps)) {
   if (!(sigma_v_mps > 0.0)) throw std::invalid_argument("GnssVelocityFactor: sigma_v not positive");
   set_num_residuals(2);
   mutable_parameter_block_sizes()->push_back(4);
   mutable_parameter_block_sizes()->push_back(3);
+  const bool lever = !lever_arm_b_m.isZero();
+  if (lever) lever_ = std::make_unique<const LeverArm>(LeverArm{lever_arm_b_m, partial.w_ib_b_end});
   const ImuPreintegration& p = partial.pre;
   if (p.dt_s() > 0.0) {
     auto m = std::make_unique<VelocityInterval>();
     m->dt_s = p.dt_s();
-    m->q_dR = Quat(p.dR());
     m->dV = p.dV();
     m->dV1 = p.dV1();
     m->dP = p.dP();
     m->dP1 = p.dP1();
-    m->dR_ddrift = p.dR_ddrift();
     m->dV_ddrift = p.dV_ddrift();
-    m->dV_dbias = p.dV_dbias();
     m->drift0_b = p.drift0_b();
-    m->bias0_b = p.bias0_b();
     m->w_cor_n = partial.w_cor_n;
     m->g_n = partial.g_n;
     interval_ = std::move(m);
+    if (accel_bias_states)
+      accel_ = std::make_unique<const VelocityIntervalAccel>(
+          VelocityIntervalAccel{p.dV_dbias(), p.bias0_b()});
+    if (lever)
+      lever_interval_ = std::make_unique<const VelocityIntervalLever>(
+          VelocityIntervalLever{Quat(p.dR()), p.dR_ddrift()});
     mutable_parameter_block_sizes()->push_back(kBiasBlock);
   }
 }
@@ -242,12 +242,16 @@ bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, doubl
     const VelocityInterval& m = *interval_;
     const double dt = m.dt_s, K = dt * dt / 6.0;
     const Eigen::Map<const Vec6> b(parameters[2]);
-    const Vec3 dd = b.head<3>() - m.drift0_b, da = b.tail<3>() - m.bias0_b;
-    Mat3 Jr;
-    const Mat3 E = ExpSO3(m.dR_ddrift * dd, &Jr);
+    const Vec3 dd = b.head<3>() - m.drift0_b;
+    Vec3 bV = m.dV + m.dV_ddrift * dd;
+    if (accel_) bV += accel_->dV_dbias * (b.tail<3>() - accel_->bias0_b);
     C_f = FrameRotation(w_in_n_, dt).toRotationMatrix();
-    C_m = C_f * C * m.q_dR.toRotationMatrix() * E;
-    const Vec3 aV = C * (m.dV + m.dV_ddrift * dd + m.dV_dbias * da);
+    Mat3 Jr = Mat3::Identity();
+    if (lever_interval_) {
+      const Mat3 E = ExpSO3(lever_interval_->dR_ddrift * dd, &Jr);
+      C_m = C_f * C * lever_interval_->q_dR.toRotationMatrix() * E;
+    }
+    const Vec3 aV = C * bV;
     const Vec3 aV1 = C * m.dV1, aP = C * m.dP, aP1 = C * m.dP1;
     const Vec3& w_cor = m.w_cor_n;
     const Vec3 dp_n = v_i * dt + m.g_n * (0.5 * dt * dt) -
@@ -258,26 +262,32 @@ bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, doubl
       const Mat3 dpn_dth = K * Wc * Skew(aV) - Skew(aP) + Wi * Skew(aP1);
       dvm_dth = -Skew(aV) + Wi * Skew(aV1) - Wc * dpn_dth;
       dvm_dv = I - Wc * (dt * I - 3.0 * K * Wc);
-      Mat36 daV_db;
-      daV_db << C * m.dV_ddrift, C * m.dV_dbias;
+      Mat36 daV_db = Mat36::Zero();
+      daV_db.leftCols<3>() = C * m.dV_ddrift;
+      if (accel_) daV_db.rightCols<3>() = C * accel_->dV_dbias;
       dvm_db = (I + K * Wc * Wc) * daV_db;
-      drv_dd = Jr * m.dR_ddrift;
+      if (lever_interval_) drv_dd = Jr * lever_interval_->dR_ddrift;
     }
   }
   // The antenna: v_m + C_m (w_ib_b x l) - w_in x (C_m l).
-  const Vec3 y_b = w_ib_b_end_.cross(lever_b_);
-  const Vec3 Cy = C_m * y_b, Cl = C_m * lever_b_;
-  const Vec3 v_ant = v_m + Cy - w_in_n_.cross(Cl);
+  Vec3 v_ant = v_m, Cy = Vec3::Zero(), Cl = Vec3::Zero(), y_b = Vec3::Zero();
+  if (lever_) {
+    y_b = lever_->w_ib_b_end.cross(lever_->lever_b);
+    Cy = C_m * y_b;
+    Cl = C_m * lever_->lever_b;
+    v_ant += Cy - w_in_n_.cross(Cl);
+  }
   StoreRowMajor(w_ * (v_ant.head<2>() - z_), residuals);
   if (jacobians == nullptr) return true;
   if (jacobians[0]) {
-    const Mat3 J = dvm_dth + (-Skew(Cy) + Wi * Skew(Cl)) * C_f;
+    Mat3 J = dvm_dth;
+    if (lever_) J += (-Skew(Cy) + Wi * Skew(Cl)) * C_f;
     StoreQuatJacobian<2>(Eigen::Matrix<double, 2, 3>(w_ * J.topRows<2>()), Quat(q_i), jacobians[0]);
   }
   if (jacobians[1]) StoreRowMajor(w_ * dvm_dv.topRows<2>(), jacobians[1]);
   if (interval_ && jacobians[2]) {
     Mat36 J = dvm_db;
-    J.leftCols<3>() += (-C_m * Skew(y_b) + Wi * C_m * Skew(lever_b_)) * drv_dd;
+    if (lever_) J.leftCols<3>() += (-C_m * Skew(y_b) + Wi * C_m * Skew(lever_->lever_b)) * drv_dd;
     StoreRowMajor(w_ * J.topRows<2>(), jacobians[2]);
   }
   return true;

@@ -22,9 +22,10 @@
 namespace driftlab::solvers {
 
 /// One IMU record ready for preintegration: the corrected rotation vector and velocity increment
-/// at the linearisation point (56 bytes: a 10-hour flight at 100 Hz holds 3.6 million). Their
-/// Jacobians in the drift are -dt I and 0.5 dt [u x] (the rotation compensation 0.5 dtheta x
-/// dvel, to first order); the accelerometer bias enters u as -dt I.
+/// at the linearisation point (made on demand by MakeImuIncrement: a 10-hour flight at 100 Hz
+/// would hold 3.6 million, 200 MB). Their Jacobians in the drift are -dt I and 0.5 dt [u x] (the
+/// rotation compensation 0.5 dtheta x dvel, to first order); the accelerometer bias enters u as
+/// -dt I.
 struct ImuIncrement {
   double dt_s = 0.0;
   Vec3 phi_b = Vec3::Zero();  ///< rad (coning included)

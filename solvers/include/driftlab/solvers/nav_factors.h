@@ -166,36 +166,54 @@ class AnalyticImuFactor final : public ceres::SizedCostFunction<9, 4, 3, 3, 4, 3
   const Eigen::Matrix<double, 9, 9> sqrt_info_;
 };
 
-/// What a GNSS velocity factor keeps of its partial interval (t_i, t_m] (448 bytes, against
-/// 1.6 kB for a NavInterval with its covariance): the increments, the first-order drift
-/// Jacobians of dR and dV and the accelerometer-bias Jacobian of dV. The bias Jacobians of dV1,
-/// dP and dP1 enter the velocity only through the navigation-frame rates (|w| < 2e-4 rad/s at
-/// aircraft speeds): over a 1-s interval they move it by under 1e-9 m/s per 1e-5 rad/s of drift
-/// change, and are left out (test: FactorGraphFactors.SlimGnssVelocityFactorMatchesTheFullOne).
+/// What a GNSS velocity factor keeps of its partial interval (t_i, t_m] (256 bytes, against
+/// 1.6 kB for a NavInterval with its covariance): the increments and the first-order drift
+/// Jacobian of dV; the accelerometer-bias Jacobian of dV only with accel_bias_states (otherwise
+/// the bias block holds the accelerometer part at the linearisation point), and the attitude
+/// increment and its drift Jacobian only with a lever arm (the attitude at t_m enters only
+/// there). The bias Jacobians of dV1, dP and dP1 enter the velocity only through the
+/// navigation-frame rates (|w| < 2e-4 rad/s at aircraft speeds): over a 1-s interval they move it
+/// by under 1e-9 m/s per 1e-5 rad/s of drift change, and are left out (test:
+/// FactorGraphFactors.SlimGnssVelocityFactorMatchesTheFullOne).
 struct VelocityInterval {
   double dt_s = 0.0;
-  Quat q_dR = Quat::Identity();
   Vec3 dV = Vec3::Zero(), dV1 = Vec3::Zero(), dP = Vec3::Zero(), dP1 = Vec3::Zero();
-  Mat3 dR_ddrift = Mat3::Zero(), dV_ddrift = Mat3::Zero(), dV_dbias = Mat3::Zero();
-  Vec3 drift0_b = Vec3::Zero(), bias0_b = Vec3::Zero();
+  Mat3 dV_ddrift = Mat3::Zero();
+  Vec3 drift0_b = Vec3::Zero();
   Vec3 w_cor_n = Vec3::Zero(), g_n = Vec3::Zero();
+};
+struct VelocityIntervalAccel {
+  Mat3 dV_dbias;
+  Vec3 bias0_b;
+};
+struct VelocityIntervalLever {
+  Quat q_dR;
+  Mat3 dR_ddrift;
 };
 
 /// GNSS velocity at its time of validity with analytic Jacobians: the residual of
 /// GnssVelocityFactor (up to the terms VelocityInterval leaves out). An epoch at its node
 /// (empty partial interval) is a factor on (q_i, v_i) only: its velocity does not depend on the
-/// bias; otherwise the parameter blocks are (q_i, v_i, bias).
+/// bias; otherwise the parameter blocks are (q_i, v_i, bias). Without accel_bias_states the
+/// accelerometer part of the bias block must be held constant at the preintegration's bias0.
 class AnalyticGnssVelocityFactor final : public ceres::CostFunction {
  public:
   AnalyticGnssVelocityFactor(const NavInterval& partial, const Vec3& lever_arm_b_m,
-                             const Eigen::Vector2d& v_en_mps, double sigma_v_mps);
+                             const Eigen::Vector2d& v_en_mps, double sigma_v_mps,
+                             bool accel_bias_states = true);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
   bool has_bias_block() const { return interval_ != nullptr; }
 
  private:
-  std::unique_ptr<const VelocityInterval> interval_;  ///< null at the node
-  const Vec3 lever_b_, w_in_n_, w_ib_b_end_;
+  struct LeverArm {
+    Vec3 lever_b, w_ib_b_end;
+  };
+  std::unique_ptr<const VelocityInterval> interval_;             ///< null at the node
+  std::unique_ptr<const VelocityIntervalAccel> accel_;           ///< null without accel biases
+  std::unique_ptr<const VelocityIntervalLever> lever_interval_;  ///< null without a lever arm
+  std::unique_ptr<const LeverArm> lever_;                        ///< null without a lever arm
+  const Vec3 w_in_n_;
   const Eigen::Vector2d z_;
   const double w_;
 };
