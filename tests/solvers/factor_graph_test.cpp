@@ -550,6 +550,37 @@ TEST(FactorGraphSmoother, GnssPositionFactorsTieTheNodesToTheFixes) {
           << "axis " << i;
 }
 
+// The same consistency check as SmootherMonteCarlo.NeesOfTwentySeedsIsInsideTheChiSquareBand
+// (smoother_monte_carlo_test.cpp) with the factor graph: 20 seeds of the 20-minute helicopter
+// flight, average NEES of the 3 drifts inside the two-sided 95 % chi-square band.
+TEST(FactorGraphMonteCarlo, NeesOfTwentySeedsIsInsideTheChiSquareBand) {
+  const sim::Scenario sc = test::TwentyMinuteHeli(2);
+  const SmootherOptions o = FactorGraph(test::SmootherNoiseOf(sc));
+  constexpr int kSeeds = 20;
+  double nees_sum = 0.0;
+  Vec3 mean_z = Vec3::Zero();
+  int converged = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const sim::SimOutput sim = sim::Simulate(sc, {static_cast<std::uint64_t>(seed)});
+    const SmootherRun run = RunSmoother(sim::ToFlight(sim), o);
+    converged += run.converged ? 1 : 0;
+    const Vec3 err = run.estimate.drift_b - sim.drift_b;
+    const Eigen::Matrix3d P = run.covariance_c.topLeftCorner<3, 3>();
+    const double nees = err.dot(P.ldlt().solve(err));
+    nees_sum += nees;
+    mean_z += err.cwiseQuotient(P.diagonal().cwiseSqrt()) / kSeeds;
+    std::printf("seed %2d: NEES %5.2f, %d it\n", seed, nees, run.iterations);
+  }
+  const double anees = nees_sum / kSeeds;
+  // sum of 20 NEES ~ chi2(60): 2.5 % and 97.5 % points 40.48 and 83.30.
+  std::printf("average NEES %.3f (95 %% band [%.3f, %.3f]); per-axis mean z [%.2f %.2f %.2f]\n",
+              anees, 40.48 / kSeeds, 83.30 / kSeeds, mean_z.x(), mean_z.y(), mean_z.z());
+  EXPECT_EQ(converged, kSeeds);
+  EXPECT_GT(anees, 40.48 / kSeeds);
+  EXPECT_LT(anees, 83.30 / kSeeds);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(mean_z(i)), 0.67) << "axis " << i;
+}
+
 class FactorGraphStraight : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
