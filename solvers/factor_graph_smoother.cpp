@@ -455,10 +455,12 @@ class Graph {
       problem_->AddResidualBlock(BiasPriorFactor::Create(Vec6::Zero(), sigma_b), nullptr, b_);
 
     const Vec3& lever = flight_.model.lever_arm_b_m;
-    auto add_velocity = [&](size_t node, size_t g, const NavInterval& m) {
+    auto add_velocity = [&](size_t node, size_t g, const NavInterval& m,
+                            std::shared_ptr<const IntervalFrame> frame) {
       const GnssSample& s = flight_.gnss[g];
-      auto* f = new AnalyticGnssVelocityFactor(m, lever, s.v_n.head<2>(), s.sigma_v_mps,
-                                               o.accel_bias_states);
+      if (!frame) frame = AnalyticGnssVelocityFactor::FrameOf(m);
+      auto* f = new AnalyticGnssVelocityFactor(m, std::move(frame), lever, s.v_n.head<2>(),
+                                               s.sigma_v_mps, o.accel_bias_states);
       if (f->has_bias_block()) {
         problem_->AddResidualBlock(f, loss_.get(), &q_[4 * node], &v_[3 * node], b_);
       } else {
@@ -475,18 +477,19 @@ class Graph {
       NavInterval m;
       m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
       SetNavFrameRates(states[i], states[i + 1], &m);
+      const std::shared_ptr<const IntervalFrame> frame = AnalyticGnssVelocityFactor::FrameOf(m);
       TimeNs t_a = nodes_[i].t_ns;
       for (; oi < offsets_.size() && offsets_[oi].node == i; ++oi) {
         const TimeNs t_m = flight_.gnss[offsets_[oi].gnss].t_ns;
         integ.Integrate(t_a, t_m, &k, &m);
-        add_velocity(i, offsets_[oi].gnss, m);
+        add_velocity(i, offsets_[oi].gnss, m, frame);
         t_a = t_m;
       }
       integ.Integrate(t_a, nodes_[i + 1].t_ns, &k, &m);
       longest_s_ = std::max(longest_s_, m.pre.dt_s());
-      problem_->AddResidualBlock(AnalyticImuFactor::Create(m), nullptr, &q_[4 * i], &v_[3 * i],
-                                 &p_[3 * i], &q_[4 * (i + 1)], &v_[3 * (i + 1)], &p_[3 * (i + 1)],
-                                 b_);
+      problem_->AddResidualBlock(AnalyticImuFactor::Create(m, o.accel_bias_states), nullptr,
+                                 &q_[4 * i], &v_[3 * i], &p_[3 * i], &q_[4 * (i + 1)],
+                                 &v_[3 * (i + 1)], &p_[3 * (i + 1)], b_);
     }
     // GNSS epochs after the last node.
     for (; oi < offsets_.size(); ++oi) {
@@ -494,7 +497,7 @@ class Graph {
       m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
       SetNavFrameRates(states[n - 1], states[n - 1], &m);
       integ.Integrate(nodes_[n - 1].t_ns, flight_.gnss[offsets_[oi].gnss].t_ns, &k, &m);
-      add_velocity(n - 1, offsets_[oi].gnss, m);
+      add_velocity(n - 1, offsets_[oi].gnss, m, nullptr);
     }
 
     // GNSS velocity and height (or position) at the GNSS nodes.
@@ -505,7 +508,7 @@ class Graph {
       m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
       SetNavFrameRates(states[i], states[i], &m);
       m.w_ib_b_end = integ.RateAt(nodes_[i].t_ns);
-      add_velocity(i, g, m);
+      add_velocity(i, g, m, nullptr);
       const GnssSample& s = flight_.gnss[g];
       if (o.use_gnss_position) {
         problem_->AddResidualBlock(

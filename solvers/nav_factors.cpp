@@ -88,8 +88,37 @@ ceres::CostFunction* ImuFactor::Create(const NavInterval& m) {
       new ImuFactor(m, ImuSqrtInformation(m)));
 }
 
-ceres::CostFunction* AnalyticImuFactor::Create(const NavInterval& m) {
-  return new AnalyticImuFactor(m, ImuSqrtInformation(m));
+ImuInterval::ImuInterval(const NavInterval& m, bool accel_bias_states)
+    : w_in_n(m.w_in_n),
+      w_cor_n(m.w_cor_n),
+      g_n(m.g_n),
+      m_per_rad_lat(m.m_per_rad_lat),
+      m_per_rad_lon(m.m_per_rad_lon),
+      dt_s_(m.pre.dt_s()),
+      drift0_b_(m.pre.drift0_b()),
+      bias0_b_(m.pre.bias0_b()),
+      q_dR_(m.pre.dR()),
+      dV_(m.pre.dV()),
+      dV1_(m.pre.dV1()),
+      dP_(m.pre.dP()),
+      dP1_(m.pre.dP1()),
+      JR_d_(m.pre.dR_ddrift()),
+      JV_d_(m.pre.dV_ddrift()),
+      JV1_d_(m.pre.dV1_ddrift()),
+      JP_d_(m.pre.dP_ddrift()),
+      JP1_d_(m.pre.dP1_ddrift()) {
+  if (accel_bias_states)
+    accel_ = std::make_unique<const Accel>(
+        Accel{m.pre.dV_dbias(), m.pre.dV1_dbias(), m.pre.dP_dbias(), m.pre.dP1_dbias()});
+}
+
+const Mat3& ImuInterval::Zero() {
+  static const Mat3 zero = Mat3::Zero();
+  return zero;
+}
+
+ceres::CostFunction* AnalyticImuFactor::Create(const NavInterval& m, bool accel_bias_states) {
+  return new AnalyticImuFactor(m, ImuSqrtInformation(m), accel_bias_states);
 }
 
 // The derivation (docs/math/factor_graph.md, "Analytic Jacobians"): with a_X = C_i X(b) for
@@ -99,7 +128,7 @@ ceres::CostFunction* AnalyticImuFactor::Create(const NavInterval& m) {
 // and d(C x)/d theta = -[(C x) x] for C <- Exp(theta) C.
 bool AnalyticImuFactor::Evaluate(double const* const* parameters, double* residuals,
                                  double** jacobians) const {
-  const ImuPreintegration& p = m_.pre;
+  const ImuInterval& p = m_;
   const double dt = p.dt_s(), K = dt * dt / 6.0;
   const Eigen::Map<const Quat> q_i(parameters[0]), q_j(parameters[3]);
   const Eigen::Map<const Vec3> v_i(parameters[1]), pos_i(parameters[2]), v_j(parameters[4]),
@@ -110,7 +139,7 @@ bool AnalyticImuFactor::Evaluate(double const* const* parameters, double* residu
   Eigen::RowVector3d dwE_drv;
   const Quat E = QuatOfRotationVector(p.dR_ddrift() * dd, &dvecE_drv, &dwE_drv);
   const Quat q_f = FrameRotation(m_.w_in_n, dt);
-  const Quat A = q_f * Quat(q_i) * Quat(p.dR());
+  const Quat A = q_f * Quat(q_i) * p.q_dR();
   const Quat q_pred = A * E;
   const Quat e = q_pred.conjugate() * Quat(q_j);
   const double s = e.w() < 0.0 ? -2.0 : 2.0;
@@ -195,11 +224,24 @@ bool AnalyticImuFactor::Evaluate(double const* const* parameters, double* residu
   return true;
 }
 
+std::shared_ptr<const IntervalFrame> AnalyticGnssVelocityFactor::FrameOf(const NavInterval& m) {
+  return std::make_shared<const IntervalFrame>(
+      IntervalFrame{m.w_in_n, m.w_cor_n, m.g_n, m.pre.drift0_b()});
+}
+
 AnalyticGnssVelocityFactor::AnalyticGnssVelocityFactor(const NavInterval& partial,
                                                        const Vec3& lever_arm_b_m,
                                                        const Eigen::Vector2d& v_en_mps,
                                                        double sigma_v_mps, bool accel_bias_states)
-    : w_in_n_(partial.w_in_n), z_(v_en_mps), w_(Weight(sigma_v_mps)) {
+    : AnalyticGnssVelocityFactor(partial, FrameOf(partial), lever_arm_b_m, v_en_mps, sigma_v_mps,
+                                 accel_bias_states) {}
+
+AnalyticGnssVelocityFactor::AnalyticGnssVelocityFactor(const NavInterval& partial,
+                                                       std::shared_ptr<const IntervalFrame> frame,
+                                                       const Vec3& lever_arm_b_m,
+                                                       const Eigen::Vector2d& v_en_mps,
+                                                       double sigma_v_mps, bool accel_bias_states)
+    : frame_(std::move(frame)), z_(v_en_mps), w_(Weight(sigma_v_mps)) {
   if (!(sigma_v_mps > 0.0)) throw std::invalid_argument("GnssVelocityFactor: sigma_v not positive");
   set_num_residuals(2);
   mutable_parameter_block_sizes()->push_back(4);
@@ -215,9 +257,6 @@ AnalyticGnssVelocityFactor::AnalyticGnssVelocityFactor(const NavInterval& partia
     m->dP = p.dP();
     m->dP1 = p.dP1();
     m->dV_ddrift = p.dV_ddrift();
-    m->drift0_b = p.drift0_b();
-    m->w_cor_n = partial.w_cor_n;
-    m->g_n = partial.g_n;
     interval_ = std::move(m);
     if (accel_bias_states)
       accel_ = std::make_unique<const VelocityIntervalAccel>(
@@ -233,7 +272,9 @@ bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, doubl
                                           double** jacobians) const {
   const Eigen::Map<const Quat> q_i(parameters[0]);
   const Eigen::Map<const Vec3> v_i(parameters[1]);
-  const Mat3 I = Mat3::Identity(), Wi = Skew(w_in_n_);
+  const IntervalFrame& f = *frame_;
+  const Vec3& w_in_n = f.w_in_n;
+  const Mat3 I = Mat3::Identity(), Wi = Skew(w_in_n);
   const Mat3 C = Quat(q_i).toRotationMatrix();
   Vec3 v_m = v_i;
   Mat3 C_m = C, C_f = I, dvm_dth = Mat3::Zero(), dvm_dv = I, drv_dd = Mat3::Zero();
@@ -242,10 +283,10 @@ bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, doubl
     const VelocityInterval& m = *interval_;
     const double dt = m.dt_s, K = dt * dt / 6.0;
     const Eigen::Map<const Vec6> b(parameters[2]);
-    const Vec3 dd = b.head<3>() - m.drift0_b;
+    const Vec3 dd = b.head<3>() - f.drift0_b;
     Vec3 bV = m.dV + m.dV_ddrift * dd;
     if (accel_) bV += accel_->dV_dbias * (b.tail<3>() - accel_->bias0_b);
-    C_f = FrameRotation(w_in_n_, dt).toRotationMatrix();
+    C_f = FrameRotation(w_in_n, dt).toRotationMatrix();
     Mat3 Jr = Mat3::Identity();
     if (lever_interval_) {
       const Mat3 E = ExpSO3(lever_interval_->dR_ddrift * dd, &Jr);
@@ -253,10 +294,10 @@ bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, doubl
     }
     const Vec3 aV = C * bV;
     const Vec3 aV1 = C * m.dV1, aP = C * m.dP, aP1 = C * m.dP1;
-    const Vec3& w_cor = m.w_cor_n;
-    const Vec3 dp_n = v_i * dt + m.g_n * (0.5 * dt * dt) -
-                      w_cor.cross(3.0 * v_i + m.g_n * dt + aV) * K + aP - w_in_n_.cross(aP1);
-    v_m = v_i + m.g_n * dt + aV - w_in_n_.cross(aV1) - w_cor.cross(dp_n);
+    const Vec3 &w_cor = f.w_cor_n, &g = f.g_n;
+    const Vec3 dp_n = v_i * dt + g * (0.5 * dt * dt) - w_cor.cross(3.0 * v_i + g * dt + aV) * K +
+                      aP - w_in_n.cross(aP1);
+    v_m = v_i + g * dt + aV - w_in_n.cross(aV1) - w_cor.cross(dp_n);
     if (jacobians) {
       const Mat3 Wc = Skew(w_cor);
       const Mat3 dpn_dth = K * Wc * Skew(aV) - Skew(aP) + Wi * Skew(aP1);
@@ -275,7 +316,7 @@ bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, doubl
     y_b = lever_->w_ib_b_end.cross(lever_->lever_b);
     Cy = C_m * y_b;
     Cl = C_m * lever_->lever_b;
-    v_ant += Cy - w_in_n_.cross(Cl);
+    v_ant += Cy - w_in_n.cross(Cl);
   }
   StoreRowMajor(w_ * (v_ant.head<2>() - z_), residuals);
   if (jacobians == nullptr) return true;

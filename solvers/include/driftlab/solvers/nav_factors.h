@@ -151,36 +151,81 @@ class GnssVelocityFactor {
 // ambient Jacobian by the manifold's PlusJacobian P (4 x 3, P^T P = I at a unit quaternion), so
 // the ambient Jacobian returned is J_delta P^T.
 
+/// What the IMU factor keeps of its NavInterval (about 1 kB against 1.6 kB): the preintegrated
+/// means and first-order bias Jacobians without the covariance (it is in the weight) and, without
+/// accel_bias_states, without the accelerometer-bias Jacobians (the bias block then holds the
+/// accelerometer part at bias0, so they multiply zero).
+class ImuInterval {
+ public:
+  ImuInterval(const NavInterval& m, bool accel_bias_states);
+  double dt_s() const { return dt_s_; }
+  const Vec3& drift0_b() const { return drift0_b_; }
+  const Vec3& bias0_b() const { return bias0_b_; }
+  const Quat& q_dR() const { return q_dR_; }
+  const Vec3& dV() const { return dV_; }
+  const Vec3& dV1() const { return dV1_; }
+  const Vec3& dP() const { return dP_; }
+  const Vec3& dP1() const { return dP1_; }
+  const Mat3& dR_ddrift() const { return JR_d_; }
+  const Mat3& dV_ddrift() const { return JV_d_; }
+  const Mat3& dV1_ddrift() const { return JV1_d_; }
+  const Mat3& dP_ddrift() const { return JP_d_; }
+  const Mat3& dP1_ddrift() const { return JP1_d_; }
+  const Mat3& dV_dbias() const { return accel_ ? accel_->JV : Zero(); }
+  const Mat3& dV1_dbias() const { return accel_ ? accel_->JV1 : Zero(); }
+  const Mat3& dP_dbias() const { return accel_ ? accel_->JP : Zero(); }
+  const Mat3& dP1_dbias() const { return accel_ ? accel_->JP1 : Zero(); }
+  Vec3 w_in_n, w_cor_n, g_n;
+  double m_per_rad_lat, m_per_rad_lon;
+
+ private:
+  static const Mat3& Zero();
+  struct Accel {
+    Mat3 JV, JV1, JP, JP1;
+  };
+  double dt_s_;
+  Vec3 drift0_b_, bias0_b_;
+  Quat q_dR_;
+  Vec3 dV_, dV1_, dP_, dP1_;
+  Mat3 JR_d_, JV_d_, JV1_d_, JP_d_, JP1_d_;
+  std::unique_ptr<const Accel> accel_;
+};
+
 /// The IMU factor (the residual of ImuFactor) with analytic Jacobians.
 class AnalyticImuFactor final : public ceres::SizedCostFunction<9, 4, 3, 3, 4, 3, 3, kBiasBlock> {
  public:
-  AnalyticImuFactor(const NavInterval& m, const Eigen::Matrix<double, 9, 9>& sqrt_info)
-      : m_(m), sqrt_info_(sqrt_info) {}
+  AnalyticImuFactor(const NavInterval& m, const Eigen::Matrix<double, 9, 9>& sqrt_info,
+                    bool accel_bias_states)
+      : m_(m, accel_bias_states), sqrt_info_(sqrt_info) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
-  /// The same weight as ImuFactor::Create.
-  static ceres::CostFunction* Create(const NavInterval& m);
+  /// The same weight as ImuFactor::Create. Without accel_bias_states the accelerometer part of
+  /// the bias block must be held at the preintegration's bias0.
+  static ceres::CostFunction* Create(const NavInterval& m, bool accel_bias_states = true);
 
  private:
-  const NavInterval m_;
+  const ImuInterval m_;
   const Eigen::Matrix<double, 9, 9> sqrt_info_;
 };
 
-/// What a GNSS velocity factor keeps of its partial interval (t_i, t_m] (256 bytes, against
-/// 1.6 kB for a NavInterval with its covariance): the increments and the first-order drift
-/// Jacobian of dV; the accelerometer-bias Jacobian of dV only with accel_bias_states (otherwise
-/// the bias block holds the accelerometer part at the linearisation point), and the attitude
-/// increment and its drift Jacobian only with a lever arm (the attitude at t_m enters only
-/// there). The bias Jacobians of dV1, dP and dP1 enter the velocity only through the
-/// navigation-frame rates (|w| < 2e-4 rad/s at aircraft speeds): over a 1-s interval they move it
-/// by under 1e-9 m/s per 1e-5 rad/s of drift change, and are left out (test:
+/// What a GNSS velocity factor keeps of its partial interval (t_i, t_m] (176 bytes, against
+/// 1.6 kB for a NavInterval with its covariance; the frame rates, gravity and the linearisation
+/// drift are an IntervalFrame shared by the epochs of one node interval): the increments and the
+/// first-order drift Jacobian of dV; the accelerometer-bias Jacobian of dV only with
+/// accel_bias_states (otherwise the bias block holds the accelerometer part at the linearisation
+/// point), and the attitude increment and its drift Jacobian only with a lever arm (the attitude at
+/// t_m enters only there). The bias Jacobians of dV1, dP and dP1 enter the velocity only through
+/// the navigation-frame rates (|w| < 2e-4 rad/s at aircraft speeds): over a 1-s interval they move
+/// it by under 1e-9 m/s per 1e-5 rad/s of drift change, and are left out (test:
 /// FactorGraphFactors.SlimGnssVelocityFactorMatchesTheFullOne).
 struct VelocityInterval {
   double dt_s = 0.0;
   Vec3 dV = Vec3::Zero(), dV1 = Vec3::Zero(), dP = Vec3::Zero(), dP1 = Vec3::Zero();
   Mat3 dV_ddrift = Mat3::Zero();
-  Vec3 drift0_b = Vec3::Zero();
-  Vec3 w_cor_n = Vec3::Zero(), g_n = Vec3::Zero();
+};
+/// The constants of one node interval, shared by the GNSS factors between its nodes.
+struct IntervalFrame {
+  Vec3 w_in_n, w_cor_n, g_n, drift0_b;
 };
 struct VelocityIntervalAccel {
   Mat3 dV_dbias;
@@ -201,6 +246,12 @@ class AnalyticGnssVelocityFactor final : public ceres::CostFunction {
   AnalyticGnssVelocityFactor(const NavInterval& partial, const Vec3& lever_arm_b_m,
                              const Eigen::Vector2d& v_en_mps, double sigma_v_mps,
                              bool accel_bias_states = true);
+  /// With the interval's constants shared: `frame` must hold partial's w_in_n, w_cor_n, g_n and
+  /// drift0_b.
+  AnalyticGnssVelocityFactor(const NavInterval& partial, std::shared_ptr<const IntervalFrame> frame,
+                             const Vec3& lever_arm_b_m, const Eigen::Vector2d& v_en_mps,
+                             double sigma_v_mps, bool accel_bias_states);
+  static std::shared_ptr<const IntervalFrame> FrameOf(const NavInterval& m);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
   bool has_bias_block() const { return interval_ != nullptr; }
@@ -213,7 +264,7 @@ class AnalyticGnssVelocityFactor final : public ceres::CostFunction {
   std::unique_ptr<const VelocityIntervalAccel> accel_;           ///< null without accel biases
   std::unique_ptr<const VelocityIntervalLever> lever_interval_;  ///< null without a lever arm
   std::unique_ptr<const LeverArm> lever_;                        ///< null without a lever arm
-  const Vec3 w_in_n_;
+  const std::shared_ptr<const IntervalFrame> frame_;
   const Eigen::Vector2d z_;
   const double w_;
 };
