@@ -22,9 +22,10 @@
 namespace driftlab::solvers {
 
 /// One IMU record ready for preintegration: the corrected rotation vector and velocity increment
-/// at the linearisation point (56 bytes: a 10-hour flight at 100 Hz holds 3.6 million). Their
-/// Jacobians in the drift are -dt I and 0.5 dt [u x] (the rotation compensation 0.5 dtheta x
-/// dvel, to first order); the accelerometer bias enters u as -dt I.
+/// at the linearisation point (made on demand by MakeImuIncrement: a 10-hour flight at 100 Hz
+/// would hold 3.6 million, 200 MB). Their Jacobians in the drift are -dt I and 0.5 dt [u x] (the
+/// rotation compensation 0.5 dtheta x dvel, to first order); the accelerometer bias enters u as
+/// -dt I.
 struct ImuIncrement {
   double dt_s = 0.0;
   Vec3 phi_b = Vec3::Zero();  ///< rad (coning included)
@@ -75,8 +76,14 @@ class ImuPreintegration {
   Eigen::Matrix<double, 9, 9> cov_ = Eigen::Matrix<double, 9, 9>::Zero();
 };
 
-/// The increments of every IMU record of a flight at the linearisation point (drift0_b,
-/// bias0_b), with the mechanization's two-sample coning and sculling (ins/strapdown.h).
+/// The increment of IMU record k (over (t_{k-1}, t_k], t_{-1} = t0_ns) at the linearisation
+/// point (drift0_b, bias0_b), with the mechanization's two-sample coning and sculling
+/// (ins/strapdown.h) from record k - 1. Computed on demand, so a pass over a long flight holds
+/// no copy of its records.
+ImuIncrement MakeImuIncrement(const std::vector<ImuSample>& imu, size_t k, TimeNs t0_ns,
+                              const Vec3& drift0_b, const Vec3& bias0_b);
+
+/// The increments of every IMU record of a flight (MakeImuIncrement of each).
 std::vector<ImuIncrement> MakeImuIncrements(const std::vector<ImuSample>& imu, TimeNs t0_ns,
                                             const Vec3& drift0_b, const Vec3& bias0_b);
 
