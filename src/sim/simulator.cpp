@@ -95,11 +95,12 @@ SimOutput Simulate(const Scenario& sc, const SimulateOptions& opt) {
       g.v_n += C_n_b * w_nb_b.cross(sc.gnss.lever_arm_b_m);
     }
     if (outlier) g.v_n += sc.gnss.outlier_mps * Vec3(std::sin(dir), std::cos(dir), 0.0);
+    // The antenna's position: the IMU's plus C_n_b l (ENU), and the position noise.
     const earth::Radii R = earth::RadiiAt(tr.lat_rad);
-    g.lat_rad = tr.lat_rad + sc.gnss.sigma_pos_m * np.y() / (R.R_M + tr.h_m);
-    g.lon_rad =
-        tr.lon_rad + sc.gnss.sigma_pos_m * np.x() / ((R.R_N + tr.h_m) * std::cos(tr.lat_rad));
-    g.h_m = tr.h_m + sc.gnss.sigma_pos_m * np.z() + (tr.C_n_b() * sc.gnss.lever_arm_b_m).z();
+    const Vec3 d_n = tr.C_n_b() * sc.gnss.lever_arm_b_m + sc.gnss.sigma_pos_m * np;
+    g.lat_rad = tr.lat_rad + d_n.y() / (R.R_M + tr.h_m);
+    g.lon_rad = tr.lon_rad + d_n.x() / ((R.R_N + tr.h_m) * std::cos(tr.lat_rad));
+    g.h_m = tr.h_m + d_n.z();
     g.sigma_v_mps = sc.gnss.sigma_v_mps;
     g.sigma_pos_m = sc.gnss.sigma_pos_m;
     out.gnss.push_back(g);

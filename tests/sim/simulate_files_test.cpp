@@ -42,5 +42,31 @@ TEST(SimulateFiles, PerfectSensorFlightThroughTheFilesClosesTheRoundTrip) {
               std::max(r.stats.max_e_mps, r.stats.max_n_mps));
 }
 
+/// The GNSS antenna sits at the lever arm from the IMU: its position is the IMU's plus C_n_b l
+/// in every axis (the simulator used to displace only the height).
+TEST(SimulateLeverArm, TheAntennaPositionIsTheImuPositionPlusTheRotatedLeverArm) {
+  sim::Scenario sc = test::HeliScenario();
+  sc.profile.segments.resize(3);
+  sc.gnss.sigma_pos_m = 0.0;
+  sc.gnss.sigma_v_mps = 0.0;
+  sc.gnss.outlier_fraction = 0.0;
+  sc.gnss.lever_arm_b_m = Vec3(1.5, -2.0, 0.7);
+  sim::SimulateOptions o;
+  o.truth_at_imu_rate = true;
+  const sim::SimOutput out = sim::Simulate(sc, o);
+  size_t k = 0, checked = 0;
+  for (const GnssSample& g : out.gnss) {
+    while (k < out.truth.size() && out.truth[k].t_ns < g.t_ns) ++k;
+    if (k >= out.truth.size() || out.truth[k].t_ns != g.t_ns) continue;
+    const NavState& t = out.truth[k];
+    const earth::Radii R = earth::RadiiAt(t.lat_rad);
+    const Vec3 d_n((g.lon_rad - t.lon_rad) * (R.R_N + t.h_m) * std::cos(t.lat_rad),
+                   (g.lat_rad - t.lat_rad) * (R.R_M + t.h_m), g.h_m - t.h_m);
+    EXPECT_LT((d_n - t.C_n_b() * sc.gnss.lever_arm_b_m).norm(), 1e-6) << NsToSeconds(g.t_ns);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100u);
+}
+
 }  // namespace
 }  // namespace driftlab
