@@ -409,7 +409,7 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   if (o.process_noise == SmootherProcessNoise::kZero) {
     diag.notes.push_back(
         "Q = 0: the heading random walk from the gyro noise is not in this model, so the z "
-        "sigma is optimistic and z can be off by many sigmas (DESIGN 5.3); use "
+        "sigma is optimistic and z can be off by many sigmas (docs/design.md section 5.3); use "
         "process_noise: from_imu for honest sigmas.");
   }
   if (!run.converged) {

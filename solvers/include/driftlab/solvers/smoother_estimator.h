@@ -1,5 +1,5 @@
-// Method 3: the iterated batch least-squares smoother (DESIGN section 5.3). Each iteration runs
-// the mechanization with the current gyro (and accelerometer) correction and initial state,
+// Method 3: the iterated batch least-squares smoother (docs/design.md section 5.3). Each iteration
+// runs the mechanization with the current gyro (and accelerometer) correction and initial state,
 // linearises the flight (ins/linearized_flight.h), solves the factor graph (batch_smoother.h)
 // and applies the estimated drifts and initial errors, until the drift update is below the
 // tolerance: Gauss-Newton on the nonlinear problem.
