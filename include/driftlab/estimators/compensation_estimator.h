@@ -1,6 +1,6 @@
-// Compensation estimation (method 2, the paper's eq. 3; docs/design.md section 5.2): negative feedback
-// of the velocity mismatch dV = V_INS - V_GNSS (E, N, at each GNSS time of validity) inside the
-// mechanization, through Strapdown::SetFeedback:
+// Compensation estimation (method 2, the paper's eq. 3; docs/design.md section 5.2): negative
+// feedback of the velocity mismatch dV = V_INS - V_GNSS (E, N, at each GNSS time of validity)
+// inside the mechanization, through Strapdown::SetFeedback:
 //   f_c_n = [-K1 dVE, -K1 dVN, 0]      added to the specific force in the velocity update,
 //   w_c_n = [-K2 dVN,  K2 dVE, 0]      added to w_in_n in the attitude update,
 // K2 = K1^2 / (2 g). With Phi' = -w_in_n x Phi - C_n_b drift_b + w_c_n and

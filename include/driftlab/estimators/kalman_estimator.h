@@ -1,4 +1,5 @@
-// Method 1: the Kalman filter drift estimator (the paper's first method; docs/design.md section 5.1).
+// Method 1: the Kalman filter drift estimator (the paper's first method; docs/design.md
+// section 5.1).
 //
 // State x = [dVE, dVN, PhiE, PhiN, PhiUP, wx, wy, wz (, bx, by)] (ins/error_model.h), measurement
 // z = V_INS - V_GNSS (E, N) at each GNSS time of validity (the paper's eq. 2). Open or closed

@@ -1,5 +1,5 @@
-// The comparison protocol (docs/design.md section 6): free-inertial run with raw gyros, every enabled
-// estimator on the same flight, and for each final estimate the free-inertial run with the
+// The comparison protocol (docs/design.md section 6): free-inertial run with raw gyros, every
+// enabled estimator on the same flight, and for each final estimate the free-inertial run with the
 // corrected gyros, with the figures of merit that go into the table.
 #pragma once
 

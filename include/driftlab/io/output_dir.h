@@ -1,6 +1,6 @@
 // Result folders: outputs are written into a temporary sibling folder and renamed into place only
-// when the job completed, so a failed run leaves nothing half-written (docs/design.md section 8), and
-// nothing that is not a previous driftlab result of the same kind is ever replaced or deleted.
+// when the job completed, so a failed run leaves nothing half-written (docs/design.md section 8),
+// and nothing that is not a previous driftlab result of the same kind is ever replaced or deleted.
 //
 // Every result folder holds a marker file, `.driftlab-result`, whose first line is
 // "driftlab result: <kind>" (compare, estimate, refine, batch, simulate, ins, ...). `--out DIR`

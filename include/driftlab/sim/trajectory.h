@@ -1,5 +1,5 @@
-// Trajectory generator (docs/design.md section 7): a motion profile of straight legs, coordinated turns,
-// climbs and speed changes, integrated with RK4 at a fraction of the IMU step, and the exact
+// Trajectory generator (docs/design.md section 7): a motion profile of straight legs, coordinated
+// turns, climbs and speed changes, integrated with RK4 at a fraction of the IMU step, and the exact
 // body rates and specific forces along it, integrated to IMU increments with Simpson's rule.
 //
 // Kinematics: horizontal ground speed V, track psi, vertical speed v_u. No wind, no sideslip, no
