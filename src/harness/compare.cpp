@@ -132,7 +132,9 @@ ComparisonResult RunComparison(const Flight& flight,
         v.rows.push_back(ScoreHeldOut(flight, plan, options.heldout_alignment, "static",
                                       std::vector<Vec3>(ho.folds, s.drift_b)));
     }
-    if (flight.onboard_gyro_bias && !flight.onboard_gyro_bias->bias_b.empty()) {
+    // Gyros logged with the onboard biases already subtracted: the raw row is the onboard one.
+    if (flight.onboard_gyro_bias && !flight.onboard_gyro_bias->bias_b.empty() &&
+        !flight.onboard_gyro_bias->already_subtracted) {
       const OnboardGyroBias& ob = *flight.onboard_gyro_bias;
       size_t k = 0;  // the onboard value at the end of the flight, as in the report
       while (k + 1 < ob.t_ns.size() && ob.t_ns[k + 1] <= flight.imu.back().t_ns) ++k;

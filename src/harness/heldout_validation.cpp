@@ -175,41 +175,41 @@ HeldOutRow ScoreHeldOut(const Flight& flight, const HeldOutPlan& plan, const Kal
   return row;
 }
 
+PairedComparison ComparePaired(const HeldOutRow& row, const HeldOutRow& ref) {
+  PairedComparison p;
+  p.best = ref.name;
+  std::vector<double> d;
+  for (size_t b = 0; b < ref.block_mse_m2ps2.size() && b < row.block_mse_m2ps2.size(); ++b) {
+    const double m = row.block_mse_m2ps2[b], m0 = ref.block_mse_m2ps2[b];
+    if (std::isfinite(m) && std::isfinite(m0) && m > 0.0 && m0 > 0.0) d.push_back(std::log(m / m0));
+  }
+  p.blocks = static_cast<int>(d.size());
+  if (d.empty()) return p;
+  double mean = 0.0;
+  for (double x : d) mean += x;
+  mean /= static_cast<double>(d.size());
+  p.mean_log_mse_ratio = mean;
+  if (d.size() < 2) return p;
+  double ss = 0.0;
+  for (double x : d) ss += (x - mean) * (x - mean);
+  const double sd = std::sqrt(ss / static_cast<double>(d.size() - 1));
+  p.se_log_mse_ratio = sd / std::sqrt(static_cast<double>(d.size()));
+  if (p.se_log_mse_ratio > 0.0) {
+    p.t = mean / p.se_log_mse_ratio;
+  } else {
+    p.t = mean > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+  }
+  p.significantly_worse = p.blocks >= 4 && p.t > kHeldOutSignificantT;
+  return p;
+}
+
 void CompareWithBest(std::vector<HeldOutRow>* rows) {
   const HeldOutRow* best = nullptr;
   for (const HeldOutRow& r : *rows)
     if (std::isfinite(r.rms_h_mps) && (!best || r.rms_h_mps < best->rms_h_mps)) best = &r;
   if (!best) return;
-  const std::string best_name = best->name;
-  const std::vector<double> best_mse = best->block_mse_m2ps2;
-  for (HeldOutRow& r : *rows) {
-    PairedComparison& p = r.paired;
-    p = PairedComparison{};
-    p.best = best_name;
-    std::vector<double> d;
-    for (size_t b = 0; b < best_mse.size() && b < r.block_mse_m2ps2.size(); ++b) {
-      const double m = r.block_mse_m2ps2[b], m0 = best_mse[b];
-      if (std::isfinite(m) && std::isfinite(m0) && m > 0.0 && m0 > 0.0)
-        d.push_back(std::log(m / m0));
-    }
-    p.blocks = static_cast<int>(d.size());
-    if (d.empty()) continue;
-    double mean = 0.0;
-    for (double x : d) mean += x;
-    mean /= static_cast<double>(d.size());
-    p.mean_log_mse_ratio = mean;
-    if (d.size() < 2) continue;
-    double ss = 0.0;
-    for (double x : d) ss += (x - mean) * (x - mean);
-    const double sd = std::sqrt(ss / static_cast<double>(d.size() - 1));
-    p.se_log_mse_ratio = sd / std::sqrt(static_cast<double>(d.size()));
-    if (p.se_log_mse_ratio > 0.0) {
-      p.t = mean / p.se_log_mse_ratio;
-    } else {
-      p.t = mean > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
-    }
-    p.significantly_worse = p.blocks >= 4 && p.t > kHeldOutSignificantT;
-  }
+  const HeldOutRow ref = *best;
+  for (HeldOutRow& r : *rows) r.paired = ComparePaired(r, ref);
 }
 
 }  // namespace driftlab

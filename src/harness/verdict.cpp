@@ -113,9 +113,31 @@ Verdict JudgeEstimate(const DriftEstimate& e, const Flight& flight, const HeldOu
   if (heldout) {
     int failed_folds = 0;
     for (const std::string& f : heldout->fold_failure) failed_folds += f.empty() ? 0 : 1;
+    // Most folds without an estimate: the full-flight number does not hold on this flight.
+    if (2 * failed_folds > static_cast<int>(heldout->fold_failure.size())) {
+      v.level = VerdictLevel::kFailed;
+      v.reasons.insert(v.reasons.begin(),
+                       Format("no estimate on %d of %zu held-out folds: the full-flight number "
+                              "does not hold up without a quarter of the GNSS",
+                              failed_folds, heldout->fold_failure.size()));
+      return v;
+    }
     if (failed_folds > 0)
       doubt(Format("no estimate on %d of %zu held-out folds", failed_folds,
                    heldout->fold_failure.size()));
+    // A correction that predicts the withheld GNSS significantly worse than none at all.
+    if (raw && raw != heldout) {
+      const PairedComparison p = ComparePaired(*heldout, *raw);
+      if (p.significantly_worse) {
+        v.level = VerdictLevel::kFailed;
+        v.reasons.insert(v.reasons.begin(),
+                         Format("predicts the withheld GNSS velocity significantly worse than the "
+                                "raw gyros (%.3g against %.3g m/s RMS, paired t %.1f over %d "
+                                "blocks): the correction makes the inertial system worse",
+                                heldout->rms_h_mps, raw->rms_h_mps, p.t, p.blocks));
+        return v;
+      }
+    }
     // Static uses no GNSS: its folds all give the same value, there is no spread to compare.
     if (m != "static" && failed_folds == 0) {
       for (int i = 0; i < 3; ++i) {

@@ -253,6 +253,7 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
     onboard_file = Resolve(yaml_path, onboard_file);
     CheckFile(top, "onboard_gyro_bias", onboard_file);
   }
+  bool onboard_already_subtracted = false;
   if (restore_raw) {
     if (onboard_bias_file.empty()) {
       // The UMN log keeps the EKF's output in nav.csv beside imu.csv.
@@ -267,6 +268,7 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
     CheckFile(imu, "onboard_bias_file", onboard_bias_file);
   } else if (imu_opt.format == "umn_thor" ||
              (imu_opt.format == "mat" && imu_opt.mat.layout == "umn_thor")) {
+    onboard_already_subtracted = true;
     f.warnings.push_back(imu_file +
                          ": imu.restore_raw: false: the gyros and accelerometers are "
                          "used as logged, with the onboard EKF's bias estimates already "
@@ -305,6 +307,7 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
                       std::isfinite(end_t_s) ? SecondsToNs(end_t_s) : log.samples.back().t_ns);
   if (!onboard_file.empty())
     f.onboard_gyro_bias = ReadOnboardGyroBias(onboard_file, onboard_format);
+  f.onboard_gyro_bias->already_subtracted = onboard_already_subtracted;
 
   // Snap the start to the last IMU stamp at or before initial.t_s.
   const TimeNs t0_req = SecondsToNs(t0_s);

@@ -111,6 +111,32 @@ TEST(Verdict, TheHeldOutFoldSpreadJudgesTheSigma) {
   row.rms_h_mps = 0.5;
   row.fold_failure[3] = "no estimate";
   EXPECT_TRUE(HasReason(JudgeEstimate(Healthy(), Flight{}, &row, &raw), "1 of 4 held-out folds"));
+  // Most folds without an estimate: failed.
+  row.fold_failure[1] = row.fold_failure[2] = "no estimate";
+  Verdict f = JudgeEstimate(Healthy(), Flight{}, &row, &raw);
+  EXPECT_EQ(f.level, VerdictLevel::kFailed);
+  EXPECT_TRUE(HasReason(f, "3 of 4 held-out folds"));
+}
+
+TEST(Verdict, ACorrectionSignificantlyWorseThanTheRawGyrosIsFailed) {
+  HeldOutRow row, raw;
+  row.name = "kalman";
+  raw.name = "raw";
+  row.fold_failure.assign(4, "");
+  row.jackknife_sigma_b = Vec3(0.1, 0.1, 0.2) * kDegH;
+  for (int b = 0; b < 12; ++b) {
+    raw.block_mse_m2ps2.push_back(1.0 + 0.1 * (b % 3));
+    row.block_mse_m2ps2.push_back(raw.block_mse_m2ps2.back() * (2.0 + 0.2 * (b % 2)));
+  }
+  raw.rms_h_mps = 1.0;
+  row.rms_h_mps = 1.5;
+  const Verdict v = JudgeEstimate(Healthy(), Flight{}, &row, &raw);
+  EXPECT_EQ(v.level, VerdictLevel::kFailed);
+  EXPECT_TRUE(HasReason(v, "significantly worse than the raw gyros"));
+  // Worse on a few blocks only, not significantly: doubtful.
+  for (int b = 0; b < 12; ++b)
+    row.block_mse_m2ps2[b] = raw.block_mse_m2ps2[b] * (b % 2 ? 0.8 : 1.3);
+  EXPECT_EQ(JudgeEstimate(Healthy(), Flight{}, &row, &raw).level, VerdictLevel::kDoubtful);
 }
 
 /// A 1 deg/s bias on the vertical gyro of a unit declared tactical grade (prior 10 deg/h): the

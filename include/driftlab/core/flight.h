@@ -64,6 +64,9 @@ struct OnboardGyroBias {
   std::vector<TimeNs> t_ns;
   std::vector<Vec3> bias_b;  ///< rad/s, body RFU, the value to subtract from the gyros
   std::string label;
+  /// The IMU was read as logged, with these biases already subtracted (umn_thor with
+  /// imu.restore_raw: false): applying them again would count them twice.
+  bool already_subtracted = false;
 };
 
 struct Flight {

@@ -89,6 +89,9 @@ HeldOutRow ScoreHeldOut(const Flight& flight, const HeldOutPlan& plan, const Kal
 /// sqrt((n-1)/n sum (x_i - mean)^2); NaN on an axis with a NaN or fewer than 2 values.
 Vec3 JackknifeSigma(const std::vector<Vec3>& per_fold_b);
 
+/// The paired comparison of `row` with `ref` over the blocks both scored (`best` names ref).
+PairedComparison ComparePaired(const HeldOutRow& row, const HeldOutRow& ref);
+
 /// Fill every row's `paired` against the row with the smallest rms_h_mps.
 void CompareWithBest(std::vector<HeldOutRow>* rows);
 
