@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "driftlab/core/format.h"
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/kalman_track.h"
@@ -13,13 +14,6 @@
 
 namespace driftlab {
 namespace {
-
-template <typename... Args>
-std::string Fmt(const char* fmt, Args... args) {
-  char buf[512];
-  std::snprintf(buf, sizeof(buf), fmt, args...);
-  return buf;
-}
 
 /// A final drift beyond this many prior sigmas is a diverged filter, not an estimate.
 constexpr double kDivergedPriorSigmas = 5.0;
@@ -63,14 +57,14 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   if (!failure.empty()) throw std::runtime_error(name() + ": " + failure);
   // A filter that left its own prior far behind, or gated most of the GNSS, diverged: what it
   // ends with is no estimate (issue 14: never a diverged number).
-  const double prior_rad_s = units::DegPerHourToRadPerSec(o.drift_sigma_deg_per_h);
+  const double prior_radps = units::DegPerHourToRadPerSec(o.drift_sigma_deg_per_h);
   std::string diverged;
-  if (e.drift_b.cwiseAbs().maxCoeff() > kDivergedPriorSigmas * prior_rad_s)
-    diverged = Fmt("a drift of %.0f deg/h, more than %.0f times the prior sigma of %.0f deg/h",
-                   e.drift_b.cwiseAbs().maxCoeff() * units::kRadPerSecToDegPerHour,
-                   kDivergedPriorSigmas, o.drift_sigma_deg_per_h);
+  if (e.drift_b.cwiseAbs().maxCoeff() > kDivergedPriorSigmas * prior_radps)
+    diverged = Format("a drift of %.0f deg/h, more than %.0f times the prior sigma of %.0f deg/h",
+                      e.drift_b.cwiseAbs().maxCoeff() * units::kRadPerSecToDegPerHour,
+                      kDivergedPriorSigmas, o.drift_sigma_deg_per_h);
   else if (tr.gnss_epochs >= 10 && tr.rejected > tr.gnss_epochs / 2)
-    diverged = Fmt("%ld of %ld GNSS epochs rejected by the gate", tr.rejected, tr.gnss_epochs);
+    diverged = Format("%ld of %ld GNSS epochs rejected by the gate", tr.rejected, tr.gnss_epochs);
 
   EstimatorDiagnostics& dg = e.diagnostics;
   dg.gnss_epochs = tr.gnss_epochs;
@@ -119,41 +113,41 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   }
   if (!closed && tr.max_abs_mismatch_mps > 5.0)
     dg.notes.push_back(
-        Fmt("open loop: the free-inertial velocity error reached %.1f m/s; the linearisation is "
-            "strained (mode: closed_loop keeps it small)",
-            tr.max_abs_mismatch_mps));
+        Format("open loop: the free-inertial velocity error reached %.1f m/s; the linearisation is "
+               "strained (mode: closed_loop keeps it small)",
+               tr.max_abs_mismatch_mps));
   if (tr.rejected > 0)
-    dg.notes.push_back(
-        Fmt("%ld of %ld GNSS epochs rejected by the chi-square gate", tr.rejected, tr.gnss_epochs));
+    dg.notes.push_back(Format("%ld of %ld GNSS epochs rejected by the chi-square gate", tr.rejected,
+                              tr.gnss_epochs));
   dg.figures.push_back({"gate_lockout_updates", static_cast<double>(tr.forced_updates)});
   dg.figures.push_back({"zupt_updates", static_cast<double>(tr.zupt_updates)});
   dg.figures.push_back({"zupt_rejected", static_cast<double>(tr.zupt_rejected)});
   dg.figures.push_back({"vertical_drift_updates", static_cast<double>(tr.vertical_drift_updates)});
   if (tr.zupt_updates + tr.zupt_rejected > 0)
     dg.notes.push_back(
-        Fmt("stationary: %ld zero-velocity updates (%ld rejected by the gate) and "
-            "%ld static drifts along the vertical",
-            tr.zupt_updates, tr.zupt_rejected, tr.vertical_drift_updates));
+        Format("stationary: %ld zero-velocity updates (%ld rejected by the gate) and "
+               "%ld static drifts along the vertical",
+               tr.zupt_updates, tr.zupt_rejected, tr.vertical_drift_updates));
   if (!closed && !DetectStationarySegments(flight).empty() && flight.stationary.zupt)
     dg.notes.push_back(
         "open loop: the stationary segments are not used (zero-velocity updates "
         "are made by the closed-loop filter only)");
   if (tr.forced_updates > 0)
     dg.notes.push_back(
-        Fmt("%ld GNSS epochs taken ungated after %.3g s of consecutive "
-            "rejections (max_gate_lockout_s): the INS had run away from the GNSS",
-            tr.forced_updates, o.max_gate_lockout_s));
+        Format("%ld GNSS epochs taken ungated after %.3g s of consecutive "
+               "rejections (max_gate_lockout_s): the INS had run away from the GNSS",
+               tr.forced_updates, o.max_gate_lockout_s));
   if (smooth_)
     dg.notes.push_back(
         "kalman_rts: RTS-smoothed history; with constant drifts it is flat at the final "
         "filtered value");
 
   if (!diverged.empty()) {
-    const Vec3 d = e.drift_b * units::kRadPerSecToDegPerHour;
+    const Vec3 end_deg_per_h = e.drift_b * units::kRadPerSecToDegPerHour;
     dg.notes.push_back(
-        Fmt("The filter diverged (%s): no estimate. It ended at %.0f / %.0f / %.0f "
-            "deg/h.",
-            diverged.c_str(), d.x(), d.y(), d.z()));
+        Format("The filter diverged (%s): no estimate. It ended at %.0f / %.0f / %.0f "
+               "deg/h.",
+               diverged.c_str(), end_deg_per_h.x(), end_deg_per_h.y(), end_deg_per_h.z()));
     dg.figures.push_back({"diverged", 1.0});
     e.drift_b = e.sigma_b = Vec3::Constant(kNaN);
     for (DriftHistorySample& h : e.history) h.drift_b = h.sigma_b = Vec3::Constant(kNaN);
@@ -163,12 +157,12 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   e.summary = std::string(closed ? "closed-loop" : "open-loop") + " Kalman filter" +
               (smooth_ ? " + RTS" : "") + ", " + std::to_string(tr.P_final.rows()) + " states, " +
               std::to_string(tr.updates) + "/" + std::to_string(tr.gnss_epochs) +
-              " GNSS epochs used\n" + Fmt("drift x %.4f +/- %.4f deg/h", dh.x(), sh.x()) +
-              Fmt(", y %.4f +/- %.4f deg/h", dh.y(), sh.y()) +
-              Fmt(", z %.4f +/- %.4f deg/h\n", dh.z(), sh.z()) +
-              Fmt("transient (within 2 sigma of final): x %.0f s, y %.0f s, z %.0f s", settle_s.x(),
-                  settle_s.y(), settle_s.z()) +
-              Fmt("; mean NIS %.2f (2 expected)", nis_mean);
+              " GNSS epochs used\n" + Format("drift x %.4f +/- %.4f deg/h", dh.x(), sh.x()) +
+              Format(", y %.4f +/- %.4f deg/h", dh.y(), sh.y()) +
+              Format(", z %.4f +/- %.4f deg/h\n", dh.z(), sh.z()) +
+              Format("transient (within 2 sigma of final): x %.0f s, y %.0f s, z %.0f s",
+                     settle_s.x(), settle_s.y(), settle_s.z()) +
+              Format("; mean NIS %.2f (2 expected)", nis_mean);
   if (!diverged.empty()) e.summary += "\nDIVERGED (" + diverged + "): no estimate";
   e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return e;

@@ -6,18 +6,12 @@
 #include <cstdio>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/core/format.h"
 #include "driftlab/core/units.h"
 #include "driftlab/ins/stationary_detector.h"
 
 namespace driftlab {
 namespace {
-
-template <typename... Args>
-std::string Fmt(const char* fmt, Args... args) {
-  char buf[512];
-  std::snprintf(buf, sizeof(buf), fmt, args...);
-  return buf;
-}
 
 constexpr double kBlockS = 1.0;
 /// Chi-square with 1, 2, 3... degrees of freedom at 1 % (the segments disagree).
@@ -117,8 +111,9 @@ DriftEstimate StaticEstimator::Run(const Flight& flight) {
   dg.figures = {{"segments", static_cast<double>(est.size())}, {"stationary_s", total_s}};
   if (est.empty()) {
     dg.notes.push_back("no stationary segment in the flight (stationary: GNSS speed under " +
-                       Fmt("%.2g m/s and the IMU quiet for %.0f s",
-                           flight.stationary.gnss_speed_max_mps, flight.stationary.min_duration_s) +
+                       Format("%.2g m/s and the IMU quiet for %.0f s",
+                              flight.stationary.gnss_speed_max_mps,
+                              flight.stationary.min_duration_s) +
                        "): no estimate");
     e.summary = "static: no stationary segment, no estimate";
     e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -138,10 +133,10 @@ DriftEstimate StaticEstimator::Run(const Flight& flight) {
     const double from = NsToSeconds(est[k].from_ns), to = NsToSeconds(est[k].to_ns);
     const Vec3 d = DegH(est[k].drift_b), sg = DegH(est[k].sigma_b);
     dg.notes.push_back(
-        Fmt("stationary %.1f-%.1f s (%.0f s, heading %s): drift %.1f / %.1f / "
-            "%.1f +/- %.1f / %.1f / %.1f deg/h",
-            from, to, to - from, est[k].heading_known ? "known" : "unknown", d.x(), d.y(), d.z(),
-            sg.x(), sg.y(), sg.z()));
+        Format("stationary %.1f-%.1f s (%.0f s, heading %s): drift %.1f / %.1f / "
+               "%.1f +/- %.1f / %.1f / %.1f deg/h",
+               from, to, to - from, est[k].heading_known ? "known" : "unknown", d.x(), d.y(), d.z(),
+               sg.x(), sg.y(), sg.z()));
     const std::string p = "segment_" + std::to_string(k + 1) + "_";
     dg.figures.push_back({p + "from_s", from});
     dg.figures.push_back({p + "to_s", to});
@@ -180,14 +175,14 @@ DriftEstimate StaticEstimator::Run(const Flight& flight) {
       e.sigma_b(i) = std::sqrt(1.0 / wr);
       ++inconsistent;
       const StaticSegmentEstimate &a = est.front(), &b = est.back();
-      dg.notes.push_back(
-          Fmt("warning: axis %c: the stationary segments disagree (chi-square %.1f with %d dof): "
-              "%.1f +/- %.1f deg/h at %.0f s against %.1f +/- %.1f deg/h at %.0f s: warm-up or "
-              "turn-on drift, the drift is not constant; combined with a between-segment "
-              "scatter of %.1f deg/h",
-              "xyz"[i], chi2, dof, DegH(a.drift_b)(i), DegH(a.sigma_b)(i), NsToSeconds(a.from_ns),
-              DegH(b.drift_b)(i), DegH(b.sigma_b)(i), NsToSeconds(b.from_ns),
-              std::sqrt(tau2) * units::kRadPerSecToDegPerHour));
+      dg.notes.push_back(Format(
+          "warning: axis %c: the stationary segments disagree (chi-square %.1f with %d dof): "
+          "%.1f +/- %.1f deg/h at %.0f s against %.1f +/- %.1f deg/h at %.0f s: warm-up or "
+          "turn-on drift, the drift is not constant; combined with a between-segment "
+          "scatter of %.1f deg/h",
+          "xyz"[i], chi2, dof, DegH(a.drift_b)(i), DegH(a.sigma_b)(i), NsToSeconds(a.from_ns),
+          DegH(b.drift_b)(i), DegH(b.sigma_b)(i), NsToSeconds(b.from_ns),
+          std::sqrt(tau2) * units::kRadPerSecToDegPerHour));
     }
   }
   if (!e.history.empty()) {
@@ -196,9 +191,9 @@ DriftEstimate StaticEstimator::Run(const Flight& flight) {
   }
   dg.figures.push_back({"inconsistent_axes", static_cast<double>(inconsistent)});
   const Vec3 d = DegH(e.drift_b), sg = DegH(e.sigma_b);
-  e.summary = Fmt("static: %zu stationary segments, %.0f s\n", est.size(), total_s) +
-              Fmt("drift x %.2f +/- %.2f deg/h, y %.2f +/- %.2f deg/h, z %.2f +/- %.2f deg/h",
-                  d.x(), sg.x(), d.y(), sg.y(), d.z(), sg.z());
+  e.summary = Format("static: %zu stationary segments, %.0f s\n", est.size(), total_s) +
+              Format("drift x %.2f +/- %.2f deg/h, y %.2f +/- %.2f deg/h, z %.2f +/- %.2f deg/h",
+                     d.x(), sg.x(), d.y(), sg.y(), d.z(), sg.z());
   e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return e;
 }

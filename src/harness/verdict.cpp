@@ -1,22 +1,13 @@
 #include "driftlab/harness/verdict.h"
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
+#include "driftlab/core/format.h"
 #include "driftlab/core/units.h"
 
 namespace driftlab {
 namespace {
-
-std::string Format(const char* fmt, ...) {
-  char buf[512];
-  va_list ap;
-  va_start(ap, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, ap);
-  va_end(ap);
-  return buf;
-}
 
 double Figure(const DriftEstimate& e, const std::string& key) {
   for (const auto& [k, v] : e.diagnostics.figures)
