@@ -26,9 +26,9 @@ std::string Format(const char* fmt, double a) {
   return buf;
 }
 
-std::string DegPerHour(double sigma_rad_s) {
-  if (!std::isfinite(sigma_rad_s)) return "unbounded";
-  const double s = sigma_rad_s * units::kRadPerSecToDegPerHour;
+std::string DegPerHour(double sigma_radps) {
+  if (!std::isfinite(sigma_radps)) return "unbounded";
+  const double s = sigma_radps * units::kRadPerSecToDegPerHour;
   return Format(s < 0.01 ? "%.4f deg/h" : (s < 1.0 ? "%.3f deg/h" : "%.2f deg/h"), s);
 }
 
@@ -123,7 +123,7 @@ DriftObservability AnalyseDriftObservability(const Eigen::Matrix3d& info,
     out.rank_deficient = true;
     for (int i = 0; i < 3; ++i) {
       out.directions[i].axis_b = Vec3::Unit(i);
-      out.directions[i].sigma_rad_s = std::numeric_limits<double>::infinity();
+      out.directions[i].sigma_radps = std::numeric_limits<double>::infinity();
       out.directions[i].status = DriftDirection::Status::kUndetermined;
       out.directions[i].numerically_singular = true;
     }
@@ -145,15 +145,15 @@ DriftObservability AnalyseDriftObservability(const Eigen::Matrix3d& info,
     d.axis_b = v;
     const double l = lambda(k);
     if (!(lmax > 0.0) || !(l > kNumericalZeroRatio * lmax)) {
-      d.sigma_rad_s = std::numeric_limits<double>::infinity();
+      d.sigma_radps = std::numeric_limits<double>::infinity();
       d.status = DriftDirection::Status::kUndetermined;
       d.numerically_singular = true;
       out.rank_deficient = true;
       continue;
     }
-    d.sigma_rad_s = 1.0 / std::sqrt(l);
+    d.sigma_radps = 1.0 / std::sqrt(l);
     d.prior_share = std::clamp(v.dot(info_prior * v) / l, 0.0, 1.0);
-    const double ratio = d.sigma_rad_s / out.directions[0].sigma_rad_s;
+    const double ratio = d.sigma_radps / out.directions[0].sigma_radps;
     if (d.prior_share > 0.5) {
       d.status = DriftDirection::Status::kPriorLimited;
     } else if (ratio > kUndeterminedRatio) {
@@ -168,14 +168,14 @@ DriftObservability AnalyseDriftObservability(const Eigen::Matrix3d& info,
       "Drift observability (eigen-decomposition of the drift information, error states "
       "marginalised):");
   for (const DriftDirection& d : out.directions) {
-    std::string s = "  " + DescribeBodyDirection(d.axis_b) + ": sigma " + DegPerHour(d.sigma_rad_s);
+    std::string s = "  " + DescribeBodyDirection(d.axis_b) + ": sigma " + DegPerHour(d.sigma_radps);
     switch (d.status) {
       case DriftDirection::Status::kWell:
         s += ", well determined";
         break;
       case DriftDirection::Status::kWeak:
         s += Format(", weakly determined (%.0f times the best direction's sigma)",
-                    d.sigma_rad_s / out.directions[0].sigma_rad_s);
+                    d.sigma_radps / out.directions[0].sigma_radps);
         break;
       case DriftDirection::Status::kPriorLimited:
         s += Format(", limited by the drift prior (%.0f %% of its information)",
@@ -187,14 +187,14 @@ DriftObservability AnalyseDriftObservability(const Eigen::Matrix3d& info,
                  : Format(
                        ", NOT DETERMINED by this flight (%.0f times the best direction's "
                        "sigma: practically rank deficient)",
-                       d.sigma_rad_s / out.directions[0].sigma_rad_s);
+                       d.sigma_radps / out.directions[0].sigma_radps);
         break;
     }
     L.push_back(s);
   }
   const DriftDirection& weakest = out.directions[2];
   L.push_back("Weakest direction: " + DescribeBodyDirection(weakest.axis_b) + ", sigma " +
-              DegPerHour(weakest.sigma_rad_s) + ".");
+              DegPerHour(weakest.sigma_radps) + ".");
 
   char buf[400];
   std::snprintf(buf, sizeof buf,
@@ -253,7 +253,7 @@ DriftObservability AnalyseDriftObservability(const Eigen::Matrix3d& info,
                      ? " is not determined at all by this flight; the axes it involves are "
                        "reported as not estimated (NaN)."
                      : " is practically not determined by this flight (sigma " +
-                           DegPerHour(d.sigma_rad_s) +
+                           DegPerHour(d.sigma_radps) +
                            "); its estimate is kept but means little without a prior."));
   }
   return out;

@@ -774,7 +774,7 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   fig("covariance_ok", cov_ok ? 1.0 : 0.0);
   for (int i = 0; i < 3; ++i)
     fig("direction_" + std::to_string(i + 1) + "_sigma_deg_per_h",
-        obs.directions[i].sigma_rad_s * kToDegH);
+        obs.directions[i].sigma_radps * kToDegH);
   fig("initial_phi_e_deg", units::RadToDeg(est.initial_phi_n.x()));
   fig("initial_phi_n_deg", units::RadToDeg(est.initial_phi_n.y()));
   fig("initial_phi_u_deg", units::RadToDeg(est.initial_phi_n.z()));

@@ -357,7 +357,7 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   fig("covariance_ok", cov.ok ? 1.0 : 0.0);
   for (int i = 0; i < 3; ++i) {
     fig("direction_" + std::to_string(i + 1) + "_sigma_deg_per_h",
-        obs.directions[i].sigma_rad_s * kToDegH);
+        obs.directions[i].sigma_radps * kToDegH);
   }
   fig("initial_phi_e_deg", units::RadToDeg(accum_e0(kPhiE)));
   fig("initial_phi_n_deg", units::RadToDeg(accum_e0(kPhiN)));

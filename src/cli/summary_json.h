@@ -14,7 +14,7 @@ using Json = nlohmann::ordered_json;
 /// A number, or null when it is not finite.
 Json Number(double x);
 /// [x, y, z] in deg/h from rad/s; NaN -> null.
-Json DegPerHour(const Vec3& rad_per_s);
+Json DegPerHour(const Vec3& radps);
 /// {"drift_deg_per_h", "sigma_deg_per_h", ["error_deg_per_h"], "wall_s", "diagnostics", ...}.
 Json EstimateJson(const DriftEstimate& e, const Flight& flight);
 Json StatsJson(const VelocityErrorStats& s);

@@ -8,9 +8,9 @@
 
 namespace driftlab::io {
 namespace {
-int Field(char* buf, int cap, double rad_per_s) {
-  if (!std::isfinite(rad_per_s)) return std::snprintf(buf, cap, ",");
-  return std::snprintf(buf, cap, ",%.6f", rad_per_s * units::kRadPerSecToDegPerHour);
+int Field(char* buf, int cap, double radps) {
+  if (!std::isfinite(radps)) return std::snprintf(buf, cap, ",");
+  return std::snprintf(buf, cap, ",%.6f", radps * units::kRadPerSecToDegPerHour);
 }
 }  // namespace
 

@@ -122,7 +122,7 @@ TEST_F(SmootherHeli, StraightAndLevelHasAboutTenTimesTheSigmasAndSaysWhy) {
   EXPECT_EQ(os.directions[1].status, DriftDirection::Status::kWeak);
   EXPECT_EQ(os.directions[2].status, DriftDirection::Status::kWeak);
   EXPECT_LT(std::abs(os.directions[1].axis_b.y()) + std::abs(os.directions[2].axis_b.y()), 0.5);
-  EXPECT_GT(os.directions[2].sigma_rad_s, 8.0 * ot.directions[2].sigma_rad_s);
+  EXPECT_GT(os.directions[2].sigma_radps, 8.0 * ot.directions[2].sigma_radps);
   EXPECT_NE(s.summary.find("Weakest direction: " + DescribeBodyDirection(os.directions[2].axis_b)),
             std::string::npos)
       << s.summary;

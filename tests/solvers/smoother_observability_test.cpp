@@ -108,8 +108,8 @@ TEST(SmootherObservability, StationaryFlightWithoutHeadingPriorIsReported) {
         r == &none ? "none" : "5 deg", r->estimate.sigma_b.x() * kToDegH,
         r->estimate.sigma_b.y() * kToDegH, r->estimate.sigma_b.z() * kToDegH,
         DescribeBodyDirection(obs.directions[2].axis_b).c_str(),
-        obs.directions[2].sigma_rad_s * kToDegH,
-        obs.directions[2].sigma_rad_s / obs.directions[0].sigma_rad_s,
+        obs.directions[2].sigma_radps * kToDegH,
+        obs.directions[2].sigma_radps / obs.directions[0].sigma_radps,
         r->converged ? "" : ", not converged");
   }
   EXPECT_TRUE(none.observability.rank_deficient);

@@ -60,6 +60,6 @@ ComparisonResult RunComparison(const Flight& flight,
 /// every estimated axis stays within max(2 sigma_final, band_floor) of `reference_b` (the truth
 /// where known, else the final estimate); NaN for an empty history.
 double TransientTimeS(const std::vector<DriftHistorySample>& history, TimeNs t0_ns,
-                      const Vec3& reference_b, const Vec3& sigma_final_b, double band_floor_rad_s);
+                      const Vec3& reference_b, const Vec3& sigma_final_b, double band_floor_radps);
 
 }  // namespace driftlab

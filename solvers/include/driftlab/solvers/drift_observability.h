@@ -41,7 +41,7 @@ double HeadingOf(const Mat3& C_n_b);
 
 struct DriftDirection {
   Vec3 axis_b = Vec3::Zero();  ///< unit eigenvector, body RFU, largest component positive
-  double sigma_rad_s = 0.0;    ///< 1-sigma along it (infinity: undetermined)
+  double sigma_radps = 0.0;    ///< 1-sigma along it (infinity: undetermined)
   double prior_share = 0.0;    ///< share of its information that came from the drift prior
   /// kWell; kWeak: sigma > 3 x the best direction's; kPriorLimited: > 50 % of its information
   /// from the drift prior; kUndetermined: sigma > 100 x the best, or no information at all.
