@@ -44,6 +44,9 @@ Eigen::Matrix3d DriftBlockInformation(const Eigen::MatrixXd& S) {
   return S.topLeftCorner<3, 3>() - S_db * ldlt.solve(S_db.transpose());
 }
 
+/// A stopped iteration whose last step is at least this many of its own sigmas has no solution.
+constexpr double kUnsettledStepSigma = 1.0;
+
 std::string Fmt(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0,
                 double e = 0.0, double f = 0.0) {
   char buf[512];
@@ -93,6 +96,7 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   Eigen::Matrix<double, 5, 1> accum_e0 = Eigen::Matrix<double, 5, 1>::Zero();
   double linearize_s = 0.0, build_s = 0.0, solve_s = 0.0, cov_s = 0.0, info_s = 0.0;
   double last_step_deg_h = kNaN;
+  double last_step_sigma = kNaN;  // the last Gauss-Newton step in its own sigmas
   ConstantCovariance cov;
   Eigen::MatrixXd M;  // information of [e_0; c], e_1..e_N marginalised
   BatchSolveReport last_report;
@@ -191,6 +195,7 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
     if (std::isfinite(step_sigma))
       diag.figures.emplace_back("step_sigma_" + std::to_string(it), step_sigma);
     run.iterations = it;
+    last_step_sigma = step_sigma;
     diag.figures.emplace_back("attitude_step_" + std::to_string(it) + "_deg",
                               units::RadToDeg(x0.segment<3>(kPhiE).norm()));
     if (damped) diag.figures.emplace_back("damped_" + std::to_string(it), 1.0);
@@ -327,6 +332,19 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
             units::RadPerSecToDegPerHour(est.drift_b.z())));
     est.drift_b = est.sigma_b = Vec3::Constant(kNaN);
     run.converged = false;
+    diag.figures.emplace_back("diverged", 1.0);
+  } else if (!run.converged && !(last_step_sigma < kUnsettledStepSigma)) {
+    // An iteration that stopped while its step was still larger than the uncertainty it
+    // claims has not found a solution: the drift it stopped at is no estimate (on the X-8 log
+    // it stopped 200 deg/h from the filter with a sigma of 1 deg/h, still moving by 7).
+    diag.notes.push_back(
+        Fmt("The iteration did not settle: its last step was %.2g times its own sigma (drift "
+            "update %.3g deg/h), no estimate. The drift it stopped at was %.0f / %.0f / %.0f "
+            "deg/h.",
+            last_step_sigma, last_step_deg_h, units::RadPerSecToDegPerHour(est.drift_b.x()),
+            units::RadPerSecToDegPerHour(est.drift_b.y()),
+            units::RadPerSecToDegPerHour(est.drift_b.z())));
+    est.drift_b = est.sigma_b = Vec3::Constant(kNaN);
     diag.figures.emplace_back("diverged", 1.0);
   }
 
