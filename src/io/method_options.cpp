@@ -310,27 +310,31 @@ void Record(const YamlMap& section, const std::string& name, const Options& o,
 
 }  // namespace
 
-KalmanOptions KalmanOptionsFor(const FlightModel& m) {
-  KalmanOptions o = From(m, KalmanLinks());
-  // An accelerometer bias of a few mg tilts the filter's level by as much and, unmodelled,
-  // turns into a drift error in every turn: estimate it when the sensor's class has such biases.
-  o.accel_bias_states = m.accel_bias_sigma_mps2 >= kAccelBiasStatesFromMps2;
-  return o;
-}
+KalmanOptions KalmanOptionsFor(const FlightModel& m) { return From(m, KalmanLinks()); }
 
 SmootherOptions SmootherOptionsFor(const FlightModel& m) { return From(m, SmootherLinks()); }
 
+namespace {
+
+// accel_bias_states is a property of the error model, not of the flight model: on by default
+// (every real unit has accelerometer biases), `false` in the method's section is the paper's
+// 8-state model.
+void RecordAccelBiasStates(const YamlMap& section, const std::string& name, bool on,
+                           FlightModel* model) {
+  model->entries.push_back({name + ".accel_bias_states", on ? 1.0 : 0.0,
+                            section.Has("accel_bias_states") ? name : "default"});
+}
+
+}  // namespace
+
 void RecordMethodSources(const YamlMap& section, const KalmanOptions& o, FlightModel* model) {
   Record(section, "kalman", o, KalmanLinks(), model);
-  const std::string from = model->SourceOf("imu.accel_bias_sigma_mps2");
-  model->entries.push_back({"kalman.accel_bias_states", o.accel_bias_states ? 1.0 : 0.0,
-                            section.Has("accel_bias_states") ? "kalman"
-                                                             : (from.empty() ? "default" : from) +
-                                                                   " (imu.accel_bias_sigma_mps2)"});
+  RecordAccelBiasStates(section, "kalman", o.accel_bias_states, model);
 }
 
 void RecordMethodSources(const YamlMap& section, const SmootherOptions& o, FlightModel* model) {
   Record(section, "smoother", o, SmootherLinks(), model);
+  RecordAccelBiasStates(section, "smoother", o.accel_bias_states, model);
 }
 
 }  // namespace driftlab::io

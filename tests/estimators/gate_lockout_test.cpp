@@ -70,7 +70,7 @@ struct LockoutRun {
   Vec3 truth_b;
 };
 
-LockoutRun RunWithHeadingError(double max_gate_lockout_s) {
+LockoutRun RunWithHeadingError(double max_gate_lockout_s, bool accel_bias_states = false) {
   sim::Scenario sc = test::TwentyMinuteHeli(1.0);
   const sim::SimOutput s = sim::Simulate(sc, {});
   test::OptFlight f = sim::ToFlight(s);
@@ -79,10 +79,12 @@ LockoutRun RunWithHeadingError(double max_gate_lockout_s) {
   const NavState& i = f.initial;
   f.initial = MakeNavState(i.t_ns, i.lat_rad, i.lon_rad, i.h_m, i.v_n, e);
   f.kalman.max_gate_lockout_s = max_gate_lockout_s;
+  f.kalman.accel_bias_states = accel_bias_states;
   KalmanEstimator k(f.kalman);
   return {k.Run(f), s.drift_b};
 }
 
+// The 8-state model (the paper's): with the accelerometer-bias states, the default, see below.
 TEST(GateLockout, LetsTheClosedLoopFilterRecoverFromAHeadingErrorOutsideItsPrior) {
   const LockoutRun locked = RunWithHeadingError(0.0);
   const LockoutRun recovered = RunWithHeadingError(5.0);
@@ -118,6 +120,25 @@ TEST(GateLockout, LetsTheClosedLoopFilterRecoverFromAHeadingErrorOutsideItsPrior
   for (const auto& [key, value] : recovered.estimate.diagnostics.figures)
     if (key == "gate_lockout_updates") reported = value > 0.0;
   EXPECT_TRUE(reported) << "summary.json reports the forced updates";
+}
+
+// The default 10-state model recovers as well, with an honest but wider z sigma: the lock-out
+// re-inflates the accelerometer biases too, and the turns left after it tell them and the z
+// drift apart less well (measured: error 0.94 deg/h, sigma 1.39, where 8 states give 0.05).
+TEST(GateLockout, TheTenStateFilterRecoversWithinItsSigmas) {
+  const LockoutRun recovered = RunWithHeadingError(5.0, true);
+  const double to_deg_h = units::kRadPerSecToDegPerHour;
+  const Vec3 err = (recovered.estimate.drift_b - recovered.truth_b) * to_deg_h;
+  const Vec3 sig = recovered.estimate.sigma_b * to_deg_h;
+  std::printf(
+      "10 states, 5 s: %ld rejected, error [%.3f %.3f %.3f] deg/h, sigma [%.3f %.3f %.3f]\n",
+      recovered.estimate.diagnostics.rejected, err.x(), err.y(), err.z(), sig.x(), sig.y(),
+      sig.z());
+  EXPECT_LT(recovered.estimate.diagnostics.rejected,
+            recovered.estimate.diagnostics.gnss_epochs / 10);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(err(i)), 3.0 * sig(i)) << i;
+  EXPECT_LT(std::abs(err.x()), 0.05);
+  EXPECT_LT(std::abs(err.y()), 0.05);
 }
 
 }  // namespace

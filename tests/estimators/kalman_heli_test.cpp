@@ -238,6 +238,7 @@ TEST(KalmanAccelBias, ExtraStatesAbsorbTheAccelerometerBias) {
   sc.imu.accel_bias_mps2 = Vec3(0.003, -0.002, 0.0);
   const sim::SimOutput so = sim::Simulate(sc, {});
   test::OptFlight f = sim::ToFlight(so);
+  f.kalman.accel_bias_states = false;  // the paper's 8 states (10 are the default)
   const DriftEstimate without = KalmanEstimator(f.kalman).Run(f);
   f.kalman.accel_bias_states = true;
   const DriftEstimate with = KalmanEstimator(f.kalman).Run(f);

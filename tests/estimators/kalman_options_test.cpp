@@ -33,8 +33,8 @@ TEST(KalmanOptions, DefaultsAreValidAndClosedLoop) {
   EXPECT_EQ(o.mode, KalmanMode::kClosedLoop);
   EXPECT_EQ(o.model, ErrorModelKind::kFull);
   EXPECT_EQ(o.projection, DriftProjection::kFull);
-  EXPECT_FALSE(o.accel_bias_states);
-  EXPECT_EQ(o.InitialCovariance().rows(), kNumBaseStates);
+  EXPECT_TRUE(o.accel_bias_states);  // on by default; false is the paper's 8 states
+  EXPECT_EQ(o.InitialCovariance().rows(), kMaxStates);
   KalmanOptions no_gate;
   no_gate.gate_chi2 = 0.0;
   EXPECT_TRUE(std::isinf(no_gate.GateChi2()));

@@ -482,6 +482,7 @@ TEST(FactorGraphSmoother, AccelBiasStatesFindThreeHundredAndMinusTwoHundredMicro
   SmootherOptions o = FactorGraph(test::SmootherNoiseOf(sc));
   o.prior_heading_sigma_deg = 0.5;
   o.node_interval_s = 1.0;
+  o.accel_bias_states = false;  // drift only (the accelerometer biases are on by default)
   const SmootherRun biased = RunSmoother(flight, o);
   o.accel_bias_states = true;
   const SmootherRun fit = RunSmoother(flight, o);

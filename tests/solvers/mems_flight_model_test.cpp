@@ -119,7 +119,7 @@ TEST(MemsFlightModel, TheKalmanFilterIsWithinThreeSigmaOrSaysItDiverged) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     test::TempDir dir("mems_kalman_" + std::to_string(seed));
     const io::FlightSetup s = MemsFlight(sc, static_cast<std::uint64_t>(seed), dir, true);
-    EXPECT_TRUE(s.kalman.accel_bias_states);  // the mems grade's default
+    EXPECT_TRUE(s.kalman.accel_bias_states);  // the default
     const DriftEstimate k = KalmanEstimator(s.kalman, false).Run(s.flight);
     const Vec3 e = (k.drift_b - *s.flight.truth_drift_b) * units::kRadPerSecToDegPerHour;
     const Vec3 sg = k.sigma_b * units::kRadPerSecToDegPerHour;

@@ -66,6 +66,7 @@ TEST(SmootherIteration, ZeroProcessNoiseFitsInitialErrorsAndDrifts) {
   const sim::SimOutput sim = sim::Simulate(sc, {});
   SmootherOptions o;
   o.process_noise = SmootherProcessNoise::kZero;
+  o.accel_bias_states = false;  // the design card's fit: e_0 and the drifts only
   const SmootherRun run = RunSmoother(sim::ToFlight(sim), o);
   const Vec3 err = (run.drift_b - sim.drift_b) * kToDegH;
   const Vec3 sig = run.estimate.sigma_b * kToDegH;

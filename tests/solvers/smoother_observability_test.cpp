@@ -54,6 +54,7 @@ LinearizedFlight StationaryLinearModel(int epochs) {
 TEST(SmootherObservability, ExactNullDirectionIsRankDeficient) {
   const LinearizedFlight lin = StationaryLinearModel(2400);  // 20 minutes at 2 Hz
   SmootherOptions o;
+  o.accel_bias_states = false;  // the 8-state linear model built above
   o.robust_loss = SmootherRobustLoss::kNone;
   o.prior_heading_sigma_deg = 0.0;  // no prior on the heading
   BatchSmoother bs(lin, MakePrior(o), o);

@@ -56,7 +56,11 @@ TEST(SmootherRefinement, CorrectedLogAndSmoothedTrajectory) {
   Flight corrected = flight;
   corrected.imu.assign(imu.begin() + 1, imu.end());
   const FreeInertialResult a = RunFreeInertial(corrected, Vec3::Zero());
-  const FreeInertialResult b = RunFreeInertial(flight, run.drift_b);
+  // The accelerometer correction alone in the log, the gyro correction by the mechanization.
+  Flight accel_only = flight;
+  const std::vector<ImuSample> imu_a = CorrectedImu(flight, Vec3::Zero(), run.accel_bias_b);
+  accel_only.imu.assign(imu_a.begin() + 1, imu_a.end());
+  const FreeInertialResult b = RunFreeInertial(accel_only, run.drift_b);
   ASSERT_EQ(a.nav.size(), b.nav.size());
   EXPECT_LT((a.nav.back().v_n - b.nav.back().v_n).norm(), 1e-9);
 

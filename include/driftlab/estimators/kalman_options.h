@@ -8,7 +8,8 @@
 //     mode: closed_loop            # open_loop (the paper: filter along the free-inertial run)
 //     model: full                  # full | paper (eq. 1)
 //     projection: full             # full | heading_only (the paper's scalar formulas)
-//     accel_bias_states: false     # add horizontal accelerometer biases [bx, by]
+//     accel_bias_states: true      # horizontal accelerometer biases [bx, by] (false: the
+//                                  # paper's 8-state model)
 //     propagation_interval_s: 0.1  # longest step of one discretisation of the error model
 //     max_prediction_gap_s: 1.0    # without GNSS, a prediction-only epoch this often
 //     gate_chi2: 13.8              # chi-square gate on the 2-dof NIS (0: no gating)
@@ -39,7 +40,9 @@ struct KalmanOptions {
   KalmanMode mode = KalmanMode::kClosedLoop;
   ErrorModelKind model = ErrorModelKind::kFull;
   DriftProjection projection = DriftProjection::kFull;
-  bool accel_bias_states = false;
+  /// Every real unit has accelerometer biases; unmodelled, they tilt the level and turn into a
+  /// drift error in every turn (docs/flight_model.md). `false` is the paper's 8-state model.
+  bool accel_bias_states = true;
   double propagation_interval_s = 0.1;
   double max_prediction_gap_s = 1.0;
   double gate_chi2 = 13.8;          ///< 99.9 % of chi-square with 2 dof; 0 disables

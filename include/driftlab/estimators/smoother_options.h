@@ -57,7 +57,7 @@ struct SmootherOptions {
   // --- model (the same error model the Kalman filter uses, ins/error_model.h) ---
   ErrorModelKind model = ErrorModelKind::kFull;         ///< full | paper
   DriftProjection projection = DriftProjection::kFull;  ///< full | heading_only
-  bool accel_bias_states = false;                       ///< + horizontal accel biases
+  bool accel_bias_states = true;  ///< + horizontal accel biases (as the filter; false: 8 states)
   SmootherProcessNoise process_noise = SmootherProcessNoise::kFromImu;
   double arw_deg_per_sqrt_h = 0.005;    ///< gyro angle random walk (from_imu)
   double vrw_mps_per_sqrt_h = 0.01;     ///< accelerometer velocity random walk (from_imu)
@@ -69,7 +69,8 @@ struct SmootherOptions {
   double prior_tilt_sigma_deg = 1.0;
   double prior_heading_sigma_deg = 5.0;
   double prior_drift_sigma_deg_per_h = 0.0;  ///< none by default: the data must decide
-  double prior_accel_bias_sigma_mps2 = 0.0;
+  /// With accel_bias_states; 0 = none (then a straight flight cannot tell them from the tilt).
+  double prior_accel_bias_sigma_mps2 = 0.01;
 
   // --- measurement ---
   SmootherRobustLoss robust_loss = SmootherRobustLoss::kHuber;

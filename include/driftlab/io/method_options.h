@@ -26,11 +26,6 @@ YAML::Node KalmanOptionsYaml(const KalmanOptions& o);
 YAML::Node CompensationOptionsYaml(const CompensationOptions& o);
 YAML::Node SmootherOptionsYaml(const SmootherOptions& o);
 
-/// The accelerometer-bias 1-sigma of the flight model from which the Kalman filter estimates the
-/// horizontal accelerometer biases by default (2 mg: the industrial and MEMS grades do, the
-/// navigation and tactical grades do not; `kalman.accel_bias_states` overrides).
-inline constexpr double kAccelBiasStatesFromMps2 = 0.02;
-
 /// The options a method starts from on a flight: its defaults with the flight model's noise and
 /// priors; its YAML section (Load*Options) then overrides. Every method sees the same model.
 KalmanOptions KalmanOptionsFor(const FlightModel& model);
