@@ -9,7 +9,7 @@ DEMO_OUT ?= out/demo
 
 FUZZ_SECONDS ?= 60
 # The sanitizer run skips the slow end-to-end and Monte Carlo tests (they run in `make test`).
-SANITIZE_FILTER ?= -CompareCli.*:BatchCli.Shards*:BatchCli.Resume*:*MonteCarlo*:*Nees*:*Seeds*:FactorGraphSmoother.SixtyMinuteHeli*:FactorGraphStraight.*:GnssGapsRealFlight.*:GnssLatency.*
+SANITIZE_FILTER ?= -CompareCli.*:BatchCli.Shards*:BatchCli.Resume*:*MonteCarlo*:*Nees*:*Seeds*:FactorGraphSmoother.SixtyMinuteHeli*:FactorGraphStraight.*:GnssGapsRealFlight.*:GnssLatency.*:SmootherFlightModel.Ninety*
 
 .PHONY: all deps test-deps configure build test test-slurm test-sanitize fuzz demo bench clean
 
