@@ -10,28 +10,20 @@ constexpr size_t kEpochsPerBlock = 4096;
 
 // Record layout: A (n x n, column-major), Qd upper triangle (column by column: Qd(0..j, j)),
 // x_pred (n), x_filt (n), P_filt upper triangle.
-void PackUpper(const ErrMat& M, int n, double* out) {
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i <= j; ++i) *out++ = M(i, j);
+int CheckedStates(int n) {
+  if (n != kNumBaseStates && n != kMaxStates)
+    throw std::logic_error("RtsHistory: the error state has 8 or 10 states");
+  return n;
 }
 
-void UnpackSymmetric(const double* in, int n, double* M) {
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i <= j; ++i) {
-      const double v = *in++;
-      M[i + j * n] = v;
-      M[j + i * n] = v;
-    }
-}
+size_t Stride(int n) { return static_cast<size_t>(n) * n + 2 * PackedTriangleSize(n) + 2 * n; }
 
 }  // namespace
 
-RtsHistory::RtsHistory(int num_states) : n_(num_states) {
-  if (n_ != kNumBaseStates && n_ != kMaxStates)
-    throw std::logic_error("RtsHistory: the error state has 8 or 10 states");
-  packed_ = static_cast<size_t>(n_) * (n_ + 1) / 2;
-  stride_ = static_cast<size_t>(n_) * n_ + 2 * packed_ + 2 * static_cast<size_t>(n_);
-}
+RtsHistory::RtsHistory(int num_states)
+    : n_(CheckedStates(num_states)),
+      packed_(PackedTriangleSize(n_)),
+      records_(Stride(n_), kEpochsPerBlock) {}
 
 void RtsHistory::Push(const ErrMat& A, const ErrMat& Qd, const ErrVec& x_pred, const ErrVec& x_filt,
                       const ErrMat& P_filt) {
@@ -39,30 +31,20 @@ void RtsHistory::Push(const ErrMat& A, const ErrMat& Qd, const ErrVec& x_pred, c
   if (A.rows() != n || A.cols() != n || Qd.rows() != n || Qd.cols() != n || x_pred.size() != n ||
       x_filt.size() != n || P_filt.rows() != n || P_filt.cols() != n)
     throw std::logic_error("RtsHistory::Push: a matrix or vector of the wrong size");
-  if (size_ % kEpochsPerBlock == 0) {
-    // Uninitialised: the pages of a block become resident only as epochs fill them.
-    blocks_.emplace_back(new double[kEpochsPerBlock * stride_]);
-  }
-  double* r = blocks_.back().get() + (size_ % kEpochsPerBlock) * stride_;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) *r++ = A(i, j);
+  double* r = records_.Append();
+  PackSquare(A, n, r);
+  r += static_cast<size_t>(n) * n;
   PackUpper(Qd, n, r);
   r += packed_;
   for (int i = 0; i < n; ++i) *r++ = x_pred(i);
   for (int i = 0; i < n; ++i) *r++ = x_filt(i);
   PackUpper(P_filt, n, r);
-  ++size_;
-}
-
-const double* RtsHistory::Record(size_t k) const {
-  if (k >= size_) throw std::out_of_range("RtsHistory: epoch out of range");
-  return blocks_[k / kEpochsPerBlock].get() + (k % kEpochsPerBlock) * stride_;
 }
 
 void RtsHistory::LoadTransition(size_t k, double* A, double* Qd, double* x_pred) const {
-  const double* r = Record(k);
+  const double* r = records_.at(k);
   const size_t nn = static_cast<size_t>(n_) * n_;
-  for (size_t i = 0; i < nn; ++i) A[i] = r[i];
+  UnpackSquare(r, n_, A);
   r += nn;
   UnpackSymmetric(r, n_, Qd);
   r += packed_;
@@ -70,7 +52,7 @@ void RtsHistory::LoadTransition(size_t k, double* A, double* Qd, double* x_pred)
 }
 
 void RtsHistory::LoadFiltered(size_t k, double* x_filt, double* P_filt) const {
-  const double* r = Record(k) + static_cast<size_t>(n_) * n_ + packed_ + n_;
+  const double* r = records_.at(k) + static_cast<size_t>(n_) * n_ + packed_ + n_;
   for (int i = 0; i < n_; ++i) x_filt[i] = r[i];
   UnpackSymmetric(r + n_, n_, P_filt);
 }

@@ -7,15 +7,15 @@
 //
 // Size per epoch, n = 8: (64 + 2 x 36 + 2 x 8) doubles = 1216 bytes (n = 10: 1840 bytes), where
 // full bounded-dynamic ErrMat / ErrVec copies of the same (A, Qd, P_f, x_p, x_f) take 2624 bytes
-// whatever n. The records live in fixed-size blocks, so the store grows without reallocating
-// (no transient second copy) and holds at most one partly filled block beyond its content.
+// whatever n. The records live in fixed-size blocks (ins/packed_matrices.h, the packing shared
+// with the linearised flight), so the store grows without reallocating (no transient second
+// copy) and holds at most one partly filled block beyond its content.
 #pragma once
 
 #include <cstddef>
-#include <memory>
-#include <vector>
 
 #include "driftlab/ins/error_model.h"
+#include "driftlab/ins/packed_matrices.h"
 
 namespace driftlab {
 
@@ -30,11 +30,11 @@ class RtsHistory {
   void Push(const ErrMat& A, const ErrMat& Qd, const ErrVec& x_pred, const ErrVec& x_filt,
             const ErrMat& P_filt);
 
-  size_t size() const { return size_; }
-  bool empty() const { return size_ == 0; }
+  size_t size() const { return records_.size(); }
+  bool empty() const { return records_.empty(); }
   int num_states() const { return n_; }
   /// Doubles per epoch.
-  size_t stride() const { return stride_; }
+  size_t stride() const { return records_.stride(); }
 
   /// Unpack epoch k into column-major n x n arrays (A, Qd) and n-vectors (x_pred).
   void LoadTransition(size_t k, double* A, double* Qd, double* x_pred) const;
@@ -42,13 +42,9 @@ class RtsHistory {
   void LoadFiltered(size_t k, double* x_filt, double* P_filt) const;
 
  private:
-  const double* Record(size_t k) const;
-
   int n_;
   size_t packed_;  ///< n (n + 1) / 2
-  size_t stride_;
-  size_t size_ = 0;
-  std::vector<std::unique_ptr<double[]>> blocks_;
+  PackedRecords records_;
 };
 
 }  // namespace driftlab
