@@ -41,8 +41,11 @@ void AddFactors(const LinearizedFlight& lin, ceres::LossFunction* loss, bool zer
   if (zero_noise) {
     // e_k = T_k [e_0; c], T_k = A_k ... A_0 (the constant rows of T stay [0 I]).
     Eigen::Matrix<double, n, n> T = Eigen::Matrix<double, n, n>::Identity();
-    for (const LinearizedEpoch& ep : lin.epochs) {
-      T = ep.A * T;
+    ErrMat A;
+    for (size_t k = 0; k < lin.epochs.size(); ++k) {
+      const LinearizedEpoch& ep = lin.epochs[k];
+      lin.Transition(k, &A, nullptr);
+      T = A * T;
       if (!ep.has_measurement) continue;
       problem->AddResidualBlock(
           ZeroNoiseVelocityResidual<kC>::Create(T.template topRows<kErrorBlock>(), ep.z, ep.R),
@@ -51,11 +54,13 @@ void AddFactors(const LinearizedFlight& lin, ceres::LossFunction* loss, bool zer
     return;
   }
   dynamics->reserve(lin.epochs.size());
+  ErrMat A, Qd;
   for (size_t k = 0; k < lin.epochs.size(); ++k) {
     const LinearizedEpoch& ep = lin.epochs[k];
     double* e_prev = e + kErrorBlock * k;
     double* e_k = e_prev + kErrorBlock;
-    DynamicsResidual<kC>* f = DynamicsResidual<kC>::Create(ep.A, ep.Qd);
+    lin.Transition(k, &A, &Qd);
+    DynamicsResidual<kC>* f = DynamicsResidual<kC>::Create(A, Qd);
     dynamics->push_back(f);
     problem->AddResidualBlock(f, nullptr, e_prev, e_k, c);
     if (ep.has_measurement)
@@ -222,7 +227,11 @@ std::vector<ErrVec> BatchSmoother::Propagate(const ErrVec& dx0) const {
   if (zero_noise_) {
     ErrVec x = dx0;
     out.reserve(lin_->epochs.size());
-    for (const LinearizedEpoch& ep : lin_->epochs) out.push_back(x = ep.A * x);
+    ErrMat A;
+    for (size_t k = 0; k < lin_->epochs.size(); ++k) {
+      lin_->Transition(k, &A, nullptr);
+      out.push_back(x = A * x);
+    }
   } else if (kc_ == 3) {
     PropagateFactors<3>(dynamics_, dx0, &out);
   } else {

@@ -117,7 +117,8 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
 
     BatchSmoother bs(lin, prior, o);
     // What the report and the refinement need from the epochs; then, with process noise, the
-    // linearised flight (1.7 kB an epoch) is released before the solve: the factors hold it all.
+    // linearised flight (0.9 kB an epoch for 8 states) is released before the solve: the factors
+    // hold it all.
     std::vector<SmoothedEpoch> epochs(lin.epochs.size());
     for (size_t k = 0; k < lin.epochs.size(); ++k) {
       const LinearizedEpoch& ep = lin.epochs[k];
@@ -128,10 +129,7 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
       epochs[k].heading_rad = HeadingOf(ep.C_n_b);
     }
     const TimeNs t0_ns = lin.t0_ns;
-    if (o.process_noise != SmootherProcessNoise::kZero) {
-      lin.epochs.clear();
-      lin.epochs.shrink_to_fit();
-    }
+    if (o.process_noise != SmootherProcessNoise::kZero) lin.Release();
     if (!guess.empty()) {
       bs.SetStartingPoint(guess0, guess);
       std::vector<ErrVec>().swap(guess);

@@ -40,8 +40,7 @@ void Backward(size_t K, const Source& src, Emit&& emit) {
   }
 }
 
-/// Per-epoch vectors of full matrices (the open-loop filter's, with A and Qd in its
-/// LinearizedFlight).
+/// Per-epoch vectors of full matrices.
 struct VectorSource {
   const std::vector<const ErrMat*>& A;
   const std::vector<const ErrMat*>& Qd;
@@ -58,6 +57,28 @@ struct VectorSource {
   void Load(size_t k, Mat* Ak1, Mat* Qdk1, Vec* xpk1, Vec* xf, Mat* Pf) const {
     *Ak1 = *A[k + 1];
     *Qdk1 = *Qd[k + 1];
+    *xpk1 = x_pred[k + 1];
+    *xf = x_filt[k];
+    *Pf = P_filt[k];
+  }
+};
+
+/// The open-loop filter's: A and Qd packed in its LinearizedFlight, the filtered states and
+/// predictions in vectors.
+struct FlightSource {
+  const LinearizedFlight& lin;
+  const std::vector<ErrVec>& x_filt;
+  const std::vector<ErrMat>& P_filt;
+  const std::vector<ErrVec>& x_pred;
+
+  template <class Mat, class Vec>
+  void LoadLast(size_t K, Vec* xf, Mat* Pf) const {
+    *xf = x_filt[K - 1];
+    *Pf = P_filt[K - 1];
+  }
+  template <class Mat, class Vec>
+  void Load(size_t k, Mat* Ak1, Mat* Qdk1, Vec* xpk1, Vec* xf, Mat* Pf) const {
+    lin.LoadTransition(k + 1, Ak1->data(), Qdk1->data());
     *xpk1 = x_pred[k + 1];
     *xf = x_filt[k];
     *Pf = P_filt[k];
@@ -121,6 +142,39 @@ void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<cons
              Ps = Ps_fixed;
              emit(k, xs, Ps);
            });
+}
+
+void RtsBackwardPass(const LinearizedFlight& lin, const std::vector<ErrVec>& x_filt,
+                     const std::vector<ErrMat>& P_filt, const std::vector<ErrVec>& x_pred,
+                     std::vector<ErrVec>* x_smooth, std::vector<ErrMat>* P_smooth) {
+  const size_t K = x_filt.size();
+  x_smooth->resize(K);
+  P_smooth->resize(K);
+  if (K == 0) return;
+  if (lin.epochs.size() != K)
+    throw std::logic_error("RtsBackwardPass: the flight and the filtered states differ in length");
+  const FlightSource src{lin, x_filt, P_filt, x_pred};
+  Dispatch(lin.num_states(), K, src, [&](size_t k, const auto& xs, const auto& Ps) {
+    (*x_smooth)[k] = xs;
+    (*P_smooth)[k] = Ps;
+  });
+}
+
+void RtsBackwardPass(const LinearizedFlight& lin, const std::vector<ErrVec>& x_filt,
+                     const std::vector<ErrMat>& P_filt, const std::vector<ErrVec>& x_pred,
+                     const RtsEpochFn& emit) {
+  const size_t K = x_filt.size();
+  if (K == 0) return;
+  if (lin.epochs.size() != K)
+    throw std::logic_error("RtsBackwardPass: the flight and the filtered states differ in length");
+  const FlightSource src{lin, x_filt, P_filt, x_pred};
+  ErrVec xs;
+  ErrMat Ps;
+  Dispatch(lin.num_states(), K, src, [&](size_t k, const auto& xs_fixed, const auto& Ps_fixed) {
+    xs = xs_fixed;
+    Ps = Ps_fixed;
+    emit(k, xs, Ps);
+  });
 }
 
 void RtsBackwardPass(const RtsHistory& history, const RtsEpochFn& emit) {

@@ -21,10 +21,13 @@ LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0
   ErrVec x = x0;
   ErrMat P = P0;
   GateLockout gate(options.gate_chi2, options.max_gate_lockout_s);
-  for (const LinearizedEpoch& e : lin.epochs) {
+  ErrMat A, Qd;
+  for (size_t k = 0; k < N; ++k) {
+    const LinearizedEpoch& e = lin.epochs[k];
     // Prediction: x = A x, P = A P A^T + Qd.
-    x = e.A * x;
-    P = e.A * P * e.A.transpose() + e.Qd;
+    lin.Transition(k, &A, &Qd);
+    x = A * x;
+    P = A * P * A.transpose() + Qd;
     P = 0.5 * (P + P.transpose());
     if (options.smooth) x_pred.push_back(x);
 
@@ -44,17 +47,12 @@ LinearKalmanResult RunLinearKalman(const LinearizedFlight& lin, const ErrVec& x0
   r.forced_updates = gate.forced_updates();
 
   if (options.smooth && N > 0) {
-    std::vector<const ErrMat*> A(N), Qd(N);
-    for (size_t k = 0; k < N; ++k) {
-      A[k] = &lin.epochs[k].A;
-      Qd[k] = &lin.epochs[k].Qd;
-    }
     if (options.keep_smoothed) {
-      RtsBackwardPass(A, Qd, r.x_filt, r.P_filt, x_pred, &r.x_smooth, &r.P_smooth);
+      RtsBackwardPass(lin, r.x_filt, r.P_filt, x_pred, &r.x_smooth, &r.P_smooth);
       if (options.on_smoothed)
         for (size_t k = N; k-- > 0;) options.on_smoothed(k, r.x_smooth[k], r.P_smooth[k]);
     } else if (options.on_smoothed) {
-      RtsBackwardPass(A, Qd, r.x_filt, r.P_filt, x_pred, options.on_smoothed);
+      RtsBackwardPass(lin, r.x_filt, r.P_filt, x_pred, options.on_smoothed);
     }
   }
   return r;

@@ -1,9 +1,71 @@
 #include "driftlab/ins/linearized_flight.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "driftlab/core/earth.h"
 #include "driftlab/ins/ins_runner.h"
 
 namespace driftlab {
+
+namespace {
+
+/// Epochs per block of packed transitions: 4096 x 800 bytes = 3.3 MB for 8 states.
+constexpr size_t kEpochsPerBlock = 4096;
+
+}  // namespace
+
+void LinearizedFlight::Push(const LinearizedEpoch& epoch, const ErrMat& A, const ErrMat& Qd) {
+  const int n = num_states();
+  if (A.rows() != n || A.cols() != n || Qd.rows() != n || Qd.cols() != n)
+    throw std::logic_error("LinearizedFlight::Push: A or Qd is not " + std::to_string(n) +
+                           " square");
+  if (!IsExactlySymmetric(Qd))
+    throw std::logic_error("LinearizedFlight::Push: Qd is not exactly symmetric");
+  if (epochs.size() != transitions_.size())
+    throw std::logic_error("LinearizedFlight::Push: epochs added without their transitions");
+  const size_t stride = static_cast<size_t>(n) * n + PackedTriangleSize(n);
+  if (transitions_.stride() != stride) {
+    if (!transitions_.empty())
+      throw std::logic_error("LinearizedFlight::Push: the state size changed");
+    transitions_ = PackedRecords(stride, kEpochsPerBlock);
+  }
+  double* r = transitions_.Append();
+  PackSquare(A, n, r);
+  PackUpper(Qd, n, r + static_cast<size_t>(n) * n);
+  epochs.push_back(epoch);
+}
+
+void LinearizedFlight::LoadTransition(size_t k, double* A, double* Qd) const {
+  const int n = num_states();
+  const double* r = transitions_.at(k);
+  if (A != nullptr) UnpackSquare(r, n, A);
+  if (Qd != nullptr) UnpackSymmetric(r + static_cast<size_t>(n) * n, n, Qd);
+}
+
+void LinearizedFlight::Transition(size_t k, ErrMat* A, ErrMat* Qd) const {
+  const int n = num_states();
+  if (A != nullptr) A->resize(n, n);
+  if (Qd != nullptr) Qd->resize(n, n);
+  LoadTransition(k, A != nullptr ? A->data() : nullptr, Qd != nullptr ? Qd->data() : nullptr);
+}
+
+ErrMat LinearizedFlight::A(size_t k) const {
+  ErrMat M;
+  Transition(k, &M, nullptr);
+  return M;
+}
+
+ErrMat LinearizedFlight::Qd(size_t k) const {
+  ErrMat M;
+  Transition(k, nullptr, &M);
+  return M;
+}
+
+void LinearizedFlight::Release() {
+  std::vector<LinearizedEpoch>().swap(epochs);
+  transitions_.clear();
+}
 
 ErrorModelPropagator::ErrorModelPropagator(const ErrorModelOptions& model,
                                            double propagation_interval_s)
@@ -78,7 +140,7 @@ class LinearizingObserver : public InsObserver {
   void Emit(Strapdown& ins, TimeNs t_ns, const GnssSample* g, const NavState* at, size_t index) {
     LinearizedEpoch e;
     e.t_ns = t_ns;
-    prop_.Take(ins, &e.A, &e.Qd);
+    prop_.Take(ins, &A_, &Qd_);
     e.C_n_b = ins.state().C_n_b();
     if (g) {
       e.has_measurement = true;
@@ -86,7 +148,7 @@ class LinearizingObserver : public InsObserver {
       e.R = Eigen::Matrix2d::Identity() * g->sigma_v_mps * g->sigma_v_mps;
       e.gnss_index = index;
     }
-    out_->epochs.push_back(std::move(e));
+    out_->Push(e, A_, Qd_);
     last_epoch_ns_ = t_ns;
   }
 
@@ -96,6 +158,7 @@ class LinearizingObserver : public InsObserver {
   ErrorModelPropagator prop_;
   TimeNs last_epoch_ns_, prev_ns_;
   size_t next_gnss_ = 0;
+  ErrMat A_, Qd_;  // the interval just closed
 };
 
 }  // namespace

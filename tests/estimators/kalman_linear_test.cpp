@@ -23,13 +23,11 @@ TEST(LinearKalman, ConstantStateMatchesThePrecisionWeightedMean) {
   for (int k = 0; k < N; ++k) {
     LinearizedEpoch e;
     e.t_ns = (k + 1) * 100000000LL;
-    e.A = ErrMat::Identity(n, n);
-    e.Qd = ErrMat::Zero(n, n);
     e.has_measurement = true;
     e.z = Eigen::Vector2d(1.0 + std::sqrt(r) * n01(rng), -2.0 + std::sqrt(r) * n01(rng));
     e.R = Eigen::Matrix2d::Identity() * r;
     sum_z += e.z.x();
-    lin.epochs.push_back(e);
+    lin.Push(e, ErrMat::Identity(n, n), ErrMat::Zero(n, n));
   }
   const ErrVec x0 = ErrVec::Zero(n);
   const ErrMat P0 = ErrMat::Identity(n, n) * p0;
@@ -68,14 +66,15 @@ TEST(LinearKalman, RtsEqualsTheDenseBatchSolution) {
     for (int k = 0; k < N; ++k) {
       LinearizedEpoch e;
       e.t_ns = (k + 1) * 100000000LL;
-      e.A = ErrMat::Identity(n, n) + 0.1 * ErrMat(randm(n, n));
+      const ErrMat A = ErrMat::Identity(n, n) + 0.1 * ErrMat(randm(n, n));
       const Eigen::MatrixXd L = 0.1 * randm(n, n);
-      e.Qd = L * L.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
-      e.has_measurement = (k % 4 != 2);  // some prediction-only epochs
+      const Eigen::MatrixXd Q = L * L.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
+      const ErrMat Qd = 0.5 * (Q + Q.transpose());  // exactly symmetric, as Linearize makes it
+      e.has_measurement = (k % 4 != 2);             // some prediction-only epochs
       e.z = Eigen::Vector2d(n01(rng), n01(rng));
       const Eigen::Matrix2d Lr = 0.3 * Eigen::Matrix2d(randm(2, 2));
       e.R = Lr * Lr.transpose() + 0.05 * Eigen::Matrix2d::Identity();
-      lin.epochs.push_back(e);
+      lin.Push(e, A, Qd);
     }
     const ErrVec x0 = ErrVec(0.5 * randm(n, 1));
     const Eigen::MatrixXd Lp = randm(n, n);
@@ -93,9 +92,9 @@ TEST(LinearKalman, RtsEqualsTheDenseBatchSolution) {
     H(0, kDVE) = H(1, kDVN) = 1.0;
     for (int k = 0; k < N; ++k) {
       const LinearizedEpoch& e = lin.epochs[k];
-      const Eigen::MatrixXd Qi = Eigen::MatrixXd(e.Qd).inverse();
+      const Eigen::MatrixXd Qi = Eigen::MatrixXd(lin.Qd(k)).inverse();
       Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, M);  // x_k - A x_{k-1}
-      J.block(0, n * k, n, n) = -Eigen::MatrixXd(e.A);
+      J.block(0, n * k, n, n) = -Eigen::MatrixXd(lin.A(k));
       J.block(0, n * (k + 1), n, n) = Eigen::MatrixXd::Identity(n, n);
       Lam += J.transpose() * Qi * J;
       if (e.has_measurement) {
@@ -131,13 +130,11 @@ TEST(LinearKalman, GateRejectsAnOutlier) {
   for (int k = 0; k < 20; ++k) {
     LinearizedEpoch e;
     e.t_ns = (k + 1) * 100000000LL;
-    e.A = ErrMat::Identity(n, n);
-    e.Qd = ErrMat::Identity(n, n) * 1e-6;
     e.has_measurement = true;
     e.z = Eigen::Vector2d(0.01 * (k % 3 - 1), 0.0);
     if (k == 12) e.z = Eigen::Vector2d(5.0, -5.0);
     e.R = Eigen::Matrix2d::Identity() * 0.01;
-    lin.epochs.push_back(e);
+    lin.Push(e, ErrMat::Identity(n, n), ErrMat::Identity(n, n) * 1e-6);
   }
   LinearKalmanOptions o;
   o.gate_chi2 = 13.8;

@@ -24,13 +24,15 @@ LinearizedFlight RandomFlight(int n, int N, std::mt19937_64* rng) {
   for (int k = 0; k < N; ++k) {
     LinearizedEpoch e;
     e.t_ns = (k + 1) * 100000000LL;
-    e.A = ErrMat(0.95 * Eigen::MatrixXd::Identity(n, n) + 0.01 * randm(n, n));
+    const ErrMat A = ErrMat(0.95 * Eigen::MatrixXd::Identity(n, n) + 0.01 * randm(n, n));
     const Eigen::MatrixXd L = 0.05 * randm(n, n);
-    e.Qd = ErrMat(L * L.transpose() + 1e-4 * Eigen::MatrixXd::Identity(n, n));
-    e.has_measurement = (k % 4 != 2);  // some prediction-only epochs
+    const Eigen::MatrixXd Q = L * L.transpose() + 1e-4 * Eigen::MatrixXd::Identity(n, n);
+    const ErrMat Qd =
+        ErrMat(0.5 * (Q + Q.transpose()));  // exactly symmetric, as Linearize makes it
+    e.has_measurement = (k % 4 != 2);       // some prediction-only epochs
     e.z = Eigen::Vector2d(n01(*rng), n01(*rng));
     e.R = 0.05 * Eigen::Matrix2d::Identity();
-    lin.epochs.push_back(e);
+    lin.Push(e, A, Qd);
   }
   return lin;
 }

@@ -30,8 +30,9 @@ TEST(LinearizedFlight, TransitionsReproduceTheMismatchesOfAKnownDrift) {
   x.segment<3>(kDriftX) = sim.drift_b;
   double max_z = 0.0, max_diff = 0.0;
   int predictions_in_outage = 0;
-  for (const LinearizedEpoch& e : lin.epochs) {
-    x = e.A * x;
+  for (size_t k = 0; k < lin.epochs.size(); ++k) {
+    const LinearizedEpoch& e = lin.epochs[k];
+    x = lin.A(k) * x;
     const double t = NsToSeconds(e.t_ns);
     if (!e.has_measurement) {
       if (t > 600.0 && t < 720.0) ++predictions_in_outage;

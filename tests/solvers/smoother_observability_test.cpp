@@ -41,12 +41,10 @@ LinearizedFlight StationaryLinearModel(int epochs) {
   for (int k = 0; k < epochs; ++k) {
     LinearizedEpoch e;
     e.t_ns = (k + 1) * 500000000LL;
-    e.A = A;
-    e.Qd = Qd;
     e.has_measurement = true;
     e.z = 0.05 * Eigen::Vector2d(n01(rng), n01(rng));
     e.R = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
-    lin.epochs.push_back(e);
+    lin.Push(e, A, Qd);
   }
   return lin;
 }

@@ -16,6 +16,7 @@
 
 #include "driftlab/estimators/rts_history.h"
 #include "driftlab/ins/error_model.h"
+#include "driftlab/ins/linearized_flight.h"
 
 namespace driftlab {
 
@@ -34,6 +35,15 @@ using RtsEpochFn = std::function<void(size_t k, const ErrVec& x_smooth, const Er
 void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<const ErrMat*>& Qd,
                      const std::vector<ErrVec>& x_filt, const std::vector<ErrMat>& P_filt,
                      const std::vector<ErrVec>& x_pred, const RtsEpochFn& emit);
+
+/// The same passes with A and Qd read from a linearised flight (its packed transitions, epoch k
+/// of lin for entry k of the vectors); bit for bit the passes above on the same matrices.
+void RtsBackwardPass(const LinearizedFlight& lin, const std::vector<ErrVec>& x_filt,
+                     const std::vector<ErrMat>& P_filt, const std::vector<ErrVec>& x_pred,
+                     std::vector<ErrVec>* x_smooth, std::vector<ErrMat>* P_smooth);
+void RtsBackwardPass(const LinearizedFlight& lin, const std::vector<ErrVec>& x_filt,
+                     const std::vector<ErrMat>& P_filt, const std::vector<ErrVec>& x_pred,
+                     const RtsEpochFn& emit);
 
 /// The same pass over a compact history (estimators/rts_history.h): calls emit once per epoch,
 /// from the last (x_s = x_f, P_s = P_f) down to epoch 0, so a caller keeps only what it needs

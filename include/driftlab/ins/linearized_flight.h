@@ -11,14 +11,14 @@
 
 #include "driftlab/core/flight.h"
 #include "driftlab/ins/error_model.h"
+#include "driftlab/ins/packed_matrices.h"
 #include "driftlab/ins/strapdown.h"
 
 namespace driftlab {
 
+/// One epoch of the linear system; its A_k and Qd_k are kept by the LinearizedFlight, packed.
 struct LinearizedEpoch {
   TimeNs t_ns = 0;  ///< GNSS time of validity, or a prediction-only instant
-  ErrMat A;         ///< transition from the previous epoch (the initial time for k = 0)
-  ErrMat Qd;        ///< process noise accumulated over that interval
   bool has_measurement = false;
   Eigen::Vector2d z = Eigen::Vector2d::Zero();  ///< V_INS - V_GNSS (E, N), m/s
   Eigen::Matrix2d R = Eigen::Matrix2d::Identity();
@@ -35,11 +35,32 @@ struct LinearizeOptions {
   NavState initial;                     ///< the mechanization's initial state
 };
 
+/// The epochs, and for each the transition A_k from the previous epoch (the initial time for
+/// k = 0) and the process noise Qd_k accumulated over that interval, stored at the state's size
+/// (ins/packed_matrices.h: A column by column, Qd as its upper triangle; 800 bytes an epoch for
+/// 8 states, 1240 for 10, where two bounded-dynamic ErrMat took 1632 whatever the size). Nothing
+/// is rounded: Transition() gives back the very matrices that were pushed.
 struct LinearizedFlight {
   ErrorModelOptions model;
   TimeNs t0_ns = 0;
+  /// Add epochs with Push (which keeps A and Qd beside them); their fields may be edited.
   std::vector<LinearizedEpoch> epochs;
   int num_states() const { return model.num_states(); }
+
+  /// Appends epoch k = epochs.size() with its transition A and noise Qd, both
+  /// num_states() square, Qd exactly symmetric (std::logic_error otherwise).
+  void Push(const LinearizedEpoch& epoch, const ErrMat& A, const ErrMat& Qd);
+  /// A_k and (unless Qd is null) Qd_k of epoch k; std::out_of_range past the last pushed epoch.
+  void Transition(size_t k, ErrMat* A, ErrMat* Qd) const;
+  /// The same into column-major num_states() square arrays (either may be null).
+  void LoadTransition(size_t k, double* A, double* Qd) const;
+  ErrMat A(size_t k) const;
+  ErrMat Qd(size_t k) const;
+  /// Frees the epochs and their matrices.
+  void Release();
+
+ private:
+  PackedRecords transitions_{1};  ///< per epoch: A (n x n), Qd upper triangle
 };
 
 /// Whether a prediction-only epoch is due at t_ns: max_gap_s since the last epoch and no GNSS
