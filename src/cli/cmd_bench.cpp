@@ -1,6 +1,9 @@
 // driftlab bench: reproducible speed and memory figures on a generated flight.
 #include <sys/resource.h>
 #include <unistd.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -59,9 +62,14 @@ double PeakRssMb() {
 }
 
 /// Start a step's own peak: Linux resets the resident high-water mark (VmHWM) to the current
-/// resident size on "5" in /proc/self/clear_refs (a no-op elsewhere).
+/// resident size on "5" in /proc/self/clear_refs (a no-op elsewhere). Memory that earlier steps
+/// freed is first handed back to the kernel (main() has glibc keep it for reuse), so that a
+/// step's peak is what it holds and needs, not what the ones before it left.
 void ResetPeakRss() {
   StepPeakRssMb();  // the peak up to here counts for the process
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
   if (std::FILE* f = std::fopen("/proc/self/clear_refs", "w")) {
     std::fputs("5", f);
     std::fclose(f);
