@@ -6,6 +6,7 @@ file(GLOB_RECURSE DRIFTLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
      ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(driftlab_tests ${DRIFTLAB_TEST_SOURCES})
 target_include_directories(driftlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(driftlab_tests PRIVATE ${DRIFTLAB_WARNINGS})
 find_package(nlohmann_json 3 REQUIRED)
 # matio: the .mat tests write their own small MATLAB logs.
 target_link_libraries(driftlab_tests PRIVATE driftlab::core GTest::gtest GTest::gtest_main
@@ -27,6 +28,7 @@ file(GLOB DRIFTLAB_SOLVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 if(TARGET driftlab_solvers AND DRIFTLAB_SOLVER_TEST_SOURCES)
   add_executable(driftlab_solver_tests ${DRIFTLAB_SOLVER_TEST_SOURCES})
   target_include_directories(driftlab_solver_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(driftlab_solver_tests PRIVATE ${DRIFTLAB_WARNINGS})
   target_link_libraries(driftlab_solver_tests PRIVATE driftlab::solvers GTest::gtest GTest::gtest_main)
   target_compile_definitions(driftlab_solver_tests PRIVATE
     DRIFTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DRIFTLAB_CLI="$<TARGET_FILE:driftlab>")

@@ -338,7 +338,9 @@ TEST(CompensationHeli, OutagesOpenTheLoopAndHoldingTheFeedbackKeepsTheInsClose) 
       ++in_gap;
       EXPECT_TRUE(std::isnan(h.drift_b.x())) << "t = " << t;
     }
-    if (t > 452.0 && t < 600.0) EXPECT_TRUE(std::isfinite(h.drift_b.x())) << "t = " << t;
+    if (t > 452.0 && t < 600.0) {
+      EXPECT_TRUE(std::isfinite(h.drift_b.x())) << "t = " << t;
+    }
   }
   EXPECT_GE(in_gap, 148);
   const Vec3 err = (e.drift_b - truth) / kDegH;

@@ -107,7 +107,9 @@ TEST(CompareCli, RealFlightsCompleteWithEveryFileAndFiniteNumbers) {
     const Json& rows = s["validation"]["heldout"];
     EXPECT_TRUE(rows.contains("raw"));
     EXPECT_TRUE(rows.contains("static"));
-    if (std::string(c).find("thor") != std::string::npos) EXPECT_TRUE(rows.contains("onboard"));
+    if (std::string(c).find("thor") != std::string::npos) {
+      EXPECT_TRUE(rows.contains("onboard"));
+    }
     EXPECT_TRUE(fs::exists(tmp / "out/heldout.csv"));
     EXPECT_TRUE(fs::exists(tmp / "out/heldout.png"));
     EXPECT_LT(rows["kalman"]["rms_h_mps"].get<double>(), rows["raw"]["rms_h_mps"].get<double>());
@@ -116,9 +118,12 @@ TEST(CompareCli, RealFlightsCompleteWithEveryFileAndFiniteNumbers) {
       std::printf("%s %s: %s\n", c, name.c_str(), verdict.c_str());
       for (const auto& why : m["verdict_reasons"]) std::printf("    %s\n", why.dump().c_str());
       EXPECT_TRUE(verdict == "ok" || verdict == "doubtful" || verdict == "failed") << verdict;
-      if (verdict != "ok") EXPECT_FALSE(m["verdict_reasons"].empty()) << name;
-      if (verdict == "failed")
+      if (verdict != "ok") {
+        EXPECT_FALSE(m["verdict_reasons"].empty()) << name;
+      }
+      if (verdict == "failed") {
         for (const auto& d : m["drift_deg_per_h"]) EXPECT_TRUE(d.is_null()) << name;
+      }
       if (verdict != "ok" || !rows.contains(name)) continue;
       for (int i = 0; i < 3; ++i) {
         const Json& sig = m["sigma_deg_per_h"][i];

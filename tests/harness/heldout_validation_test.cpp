@@ -53,7 +53,9 @@ TEST(HeldOutPlan, BlocksInterleaveIntoFoldsAfterTheBurnIn) {
   EXPECT_EQ(tr.gnss.size(), f.gnss.size() - 4 * 30);
   for (const GnssSample& g : tr.gnss) {
     const long t = static_cast<long>(g.t_ns / kNsPerSecond);
-    if (t > 120) EXPECT_NE(((t - 121) / 30) % 4, 2) << t;
+    if (t > 120) {
+      EXPECT_NE(((t - 121) / 30) % 4, 2) << t;
+    }
   }
 }
 

@@ -246,7 +246,7 @@ TEST(DataSafetyCli, AbsurdGnssSigmaInOneRowStopsAtThatRow) {
 
 TEST(DataSafetyCli, CliNumbersAreChecked) {
   FlightCopy f("cli_numbers");
-  for (const std::string& drift : {"nan,0,0", "inf,0,0", "1e400,0,0", "0,-1e6,0"}) {
+  for (const char* drift : {"nan,0,0", "inf,0,0", "1e400,0,0", "0,-1e6,0"}) {
     SCOPED_TRACE(drift);
     const auto r =
         test::RunCli("ins " + f.yaml + " --out " + (f.dir / "out") + " --drift-deg-per-h " + drift);
@@ -415,7 +415,9 @@ TEST(DataSafetyCli, SignalsRemoveTheTemporaryFolder) {
       // 1000 + sig: the signal came before main() installed its handler; nothing was written.
       EXPECT_TRUE(rc == 0 || rc == 128 + sig || rc == 1000 + sig) << "exit " << rc;
       EXPECT_FALSE(HasTempFolder(tmp.path())) << "a temporary folder survived";
-      if (rc != 0) EXPECT_FALSE(fs::exists(out)) << "nothing half-written";
+      if (rc != 0) {
+        EXPECT_FALSE(fs::exists(out)) << "nothing half-written";
+      }
       fs::remove_all(out);
       const int rb =
           RunAndSignal({"batch", tmp / "manifest.yaml", "--out", tmp / "batch", "--no-figures"},

@@ -330,7 +330,9 @@ TEST(FactorGraphFactors, SlimGnssVelocityFactorMatchesTheFullOne) {
                                              << J_an[b] << "\n\n"
                                              << J_ad[b];
       }
-      if (nb == 2) EXPECT_EQ(J_ad[2].norm(), 0.0);  // at the node the bias does not enter
+      if (nb == 2) {
+        EXPECT_EQ(J_ad[2].norm(), 0.0);  // at the node the bias does not enter
+      }
       ceres::NumericDiffOptions nd;
       const ceres::GradientChecker checker(&an, &mm, nd);
       ceres::GradientChecker::ProbeResults res;

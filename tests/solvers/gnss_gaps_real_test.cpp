@@ -54,7 +54,9 @@ TEST(GnssGapsRealFlight, X8WithThirtySecondGapsEveryTwoMinutesNeverDiverges) {
       EXPECT_LT(std::abs(dc(i) - df(i)), 3.0 * std::hypot(sc(i), sf(i)))
           << m->name() << " axis " << i;
     }
-    if (!dc.allFinite()) EXPECT_FALSE(cut.diagnostics.notes.empty()) << m->name();
+    if (!dc.allFinite()) {
+      EXPECT_FALSE(cut.diagnostics.notes.empty()) << m->name();
+    }
   }
 }
 

@@ -78,7 +78,9 @@ TEST(SmootherFlightModel, NinetyMinuteStraightFlightHasTheRtsSigmasWithTheSamePr
       // accelerometer biases the y sigma depends on the trajectory the model is linearised
       // along (the closed loop's, the smoother's corrected run): 0.0173 against 0.0188 deg/h
       // (docs/math/smoother.md), so there only the reference below applies.
-      if (!accel_bias_states) EXPECT_NEAR(s_sm(i) / s_rts(i), 1.0, 0.05);
+      if (!accel_bias_states) {
+        EXPECT_NEAR(s_sm(i) / s_rts(i), 1.0, 0.05);
+      }
     }
     for (int i = 0; i < 2; ++i) {
       SCOPED_TRACE("axis " + std::to_string(i));
