@@ -32,7 +32,9 @@ constexpr int kNodeTangent = 9;  // attitude 3, velocity 3, position 3
 /// preintegration is redone at the new bias: its neglected second-order part is ~1e-10 rad.
 constexpr double kMaxBiasCorrectionRad = 1e-5;
 /// Largest mean post-fit GNSS velocity NIS (2 degrees of freedom) of a fit reported as an
-/// estimate: three times its expectation.
+/// estimate: three times its expectation. Each epoch's NIS enters capped at the robust loss's
+/// scale squared (an outlier the loss sets aside counts as a 3-sigma epoch, not as itself):
+/// at the truth the capped mean is 2 (1 - exp(-scale^2 / 2)), 1.98 at 3 sigma.
 constexpr double kMaxMeanNis = 6.0;
 
 double Seconds(Clock::time_point t0) {
@@ -634,19 +636,29 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
 
   // A solve that stopped in a fit far worse than its own noise model is a local minimum, not
   // an estimate. The test: the post-fit GNSS velocity mismatches, whose NIS has 2 degrees of
-  // freedom (less after the fit) at the truth, against the whole flight's mean.
+  // freedom (less after the fit) at the truth, against the whole flight's mean, each epoch
+  // capped at the robust scale squared so that a few outliers (1 % of 5-m/s jumps give a plain
+  // mean of about 100) do not turn a good fit into "no estimate"; a fit that has left the data
+  // sits above the cap on most epochs.
   const std::vector<std::pair<size_t, Eigen::Vector2d>> post_fit = graph->VelocityResiduals();
-  double nis_sum = 0.0;
-  for (const auto& [g, r] : post_fit)
-    nis_sum += r.squaredNorm() / (flight.gnss[g].sigma_v_mps * flight.gnss[g].sigma_v_mps);
-  const double mean_nis = post_fit.empty() ? kNaN : nis_sum / static_cast<double>(post_fit.size());
+  const double nis_cap = o.robust_loss_scale * o.robust_loss_scale;
+  double nis_sum = 0.0, capped_sum = 0.0;
+  for (const auto& [g, r] : post_fit) {
+    const double nis = r.squaredNorm() / (flight.gnss[g].sigma_v_mps * flight.gnss[g].sigma_v_mps);
+    nis_sum += nis;
+    capped_sum += std::min(nis, nis_cap);
+  }
+  const double n_fit = static_cast<double>(post_fit.size());
+  const double mean_nis = post_fit.empty() ? kNaN : nis_sum / n_fit;
+  const double capped_mean_nis = post_fit.empty() ? kNaN : capped_sum / n_fit;
   const double chi2_per_residual = 2.0 * final_cost / static_cast<double>(graph->num_residuals());
-  if (converged && !(mean_nis < kMaxMeanNis)) {
+  if (converged && !(capped_mean_nis < kMaxMeanNis)) {
     converged = false;
     diag.notes.push_back(
         Fmt("The factor graph stopped in a fit whose mean GNSS velocity NIS is "
-            "%.3g (about 2 or less at the truth): a local minimum, no estimate.",
-            mean_nis));
+            "%.3g (each epoch capped at %.3g; about 2 or less at the truth): a local minimum, "
+            "no estimate.",
+            capped_mean_nis, nis_cap));
   }
 
   // --- uncertainty and observability ---
@@ -770,6 +782,7 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   fig("final_cost", final_cost);
   fig("chi2_per_residual", chi2_per_residual);
   fig("gnss_mean_nis", mean_nis);
+  fig("gnss_capped_mean_nis", capped_mean_nis);
   fig("rank_deficient", obs.rank_deficient ? 1.0 : 0.0);
   fig("covariance_ok", cov_ok ? 1.0 : 0.0);
   for (int i = 0; i < 3; ++i)

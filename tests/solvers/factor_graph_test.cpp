@@ -47,7 +47,7 @@ void Print(const char* what, const SmootherRun& r, const Vec3& truth_b) {
       err.z() / s.z());
   for (const auto& [k, v] : e.diagnostics.figures)
     if (k.rfind("start_", 0) == 0 || k.rfind("pass_", 0) == 0 || k == "final_cost" ||
-        k == "residual_blocks" || k == "chi2_per_residual" || k == "gnss_mean_nis" ||
+        k == "residual_blocks" || k == "chi2_per_residual" || k.rfind("gnss_", 0) == 0 ||
         k == "nodes" || k.find("_s") == k.size() - 2)
       std::printf("  %s %.6g\n", k.c_str(), v);
 }
