@@ -72,7 +72,13 @@ SmootherPrior MakePrior(const SmootherOptions& o) {
 }
 
 SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
-  if (o.formulation == SmootherFormulation::kFactorGraph) return RunFactorGraphSmoother(flight, o);
+  // process_noise: zero is the design card's fit of e_0 and the constant drifts along one
+  // mechanization: exactly the linear formulation's model (a factor graph's IMU factors carry
+  // the ARW/VRW covariance and would have to be hard constraints). So it runs linear, and says so.
+  const bool zero_noise_fallback = o.formulation == SmootherFormulation::kFactorGraph &&
+                                   o.process_noise == SmootherProcessNoise::kZero;
+  if (o.formulation == SmootherFormulation::kFactorGraph && !zero_noise_fallback)
+    return RunFactorGraphSmoother(flight, o);
   const auto t_start = Clock::now();
   std::string why;
   if (!o.Validate(&why)) throw InputError(flight.config_path, why);
@@ -82,6 +88,12 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   DriftEstimate& est = run.estimate;
   est.method = "smoother";
   EstimatorDiagnostics& diag = est.diagnostics;
+  if (zero_noise_fallback) {
+    diag.notes.push_back(
+        "process_noise: zero fits only e_0 and the constant drifts along one mechanization: "
+        "that is the linear formulation's model, so the smoother ran formulation: linear");
+    diag.figures.emplace_back("formulation_linear_for_zero_noise", 1.0);
+  }
 
   const SmootherPrior prior0 = MakePrior(o);
   const int n = static_cast<int>(prior0.mean.size());
