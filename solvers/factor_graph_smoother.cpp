@@ -32,10 +32,12 @@ constexpr int kNodeTangent = 9;  // attitude 3, velocity 3, position 3
 /// preintegration is redone at the new bias: its neglected second-order part is ~1e-10 rad.
 constexpr double kMaxBiasCorrectionRad = 1e-5;
 /// Largest mean post-fit GNSS velocity NIS (2 degrees of freedom) of a fit reported as an
-/// estimate: three times its expectation. Each epoch's NIS enters capped at the robust loss's
-/// scale squared (an outlier the loss sets aside counts as a 3-sigma epoch, not as itself):
-/// at the truth the capped mean is 2 (1 - exp(-scale^2 / 2)), 1.98 at 3 sigma.
+/// estimate: three times its expectation.
 constexpr double kMaxMeanNis = 6.0;
+/// A fit with a larger mean is still an estimate when its misfit is a few outliers: at most this
+/// share of the epochs beyond the robust scale (exp(-scale^2 / 2) = 1.1 % at the truth with
+/// 3 sigma) and a mean below kMaxMeanNis with each epoch capped at the scale squared.
+constexpr double kMaxOutlierShare = 0.05;
 
 double Seconds(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -636,29 +638,35 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
 
   // A solve that stopped in a fit far worse than its own noise model is a local minimum, not
   // an estimate. The test: the post-fit GNSS velocity mismatches, whose NIS has 2 degrees of
-  // freedom (less after the fit) at the truth, against the whole flight's mean, each epoch
-  // capped at the robust scale squared so that a few outliers (1 % of 5-m/s jumps give a plain
-  // mean of about 100) do not turn a good fit into "no estimate"; a fit that has left the data
-  // sits above the cap on most epochs.
+  // freedom (less after the fit) at the truth, against the whole flight's mean; or, so that a
+  // few outliers (1 % of 5-m/s jumps give a plain mean of 100 on a good fit) are not "no
+  // estimate", the mean with each epoch capped at the robust scale squared together with the
+  // share of epochs beyond that scale. Measured: good fits 1.2-1.3 % beyond, with 1 % outliers
+  // 2.3-2.6 %, the local minimum of a far start 11 % (capped mean 2.85: the robust loss explains
+  // a misfit away), the raw X-8 log 32 %, raw Thor 92 %.
   const std::vector<std::pair<size_t, Eigen::Vector2d>> post_fit = graph->VelocityResiduals();
   const double nis_cap = o.robust_loss_scale * o.robust_loss_scale;
-  double nis_sum = 0.0, capped_sum = 0.0;
+  double nis_sum = 0.0, capped_sum = 0.0, beyond = 0.0;
   for (const auto& [g, r] : post_fit) {
     const double nis = r.squaredNorm() / (flight.gnss[g].sigma_v_mps * flight.gnss[g].sigma_v_mps);
     nis_sum += nis;
     capped_sum += std::min(nis, nis_cap);
+    beyond += nis > nis_cap ? 1.0 : 0.0;
   }
   const double n_fit = static_cast<double>(post_fit.size());
   const double mean_nis = post_fit.empty() ? kNaN : nis_sum / n_fit;
   const double capped_mean_nis = post_fit.empty() ? kNaN : capped_sum / n_fit;
+  const double beyond_share = post_fit.empty() ? kNaN : beyond / n_fit;
+  const bool fits =
+      mean_nis < kMaxMeanNis || (capped_mean_nis < kMaxMeanNis && beyond_share <= kMaxOutlierShare);
   const double chi2_per_residual = 2.0 * final_cost / static_cast<double>(graph->num_residuals());
-  if (converged && !(capped_mean_nis < kMaxMeanNis)) {
+  if (converged && !fits) {
     converged = false;
     diag.notes.push_back(
-        Fmt("The factor graph stopped in a fit whose mean GNSS velocity NIS is "
-            "%.3g (each epoch capped at %.3g; about 2 or less at the truth): a local minimum, "
-            "no estimate.",
-            capped_mean_nis, nis_cap));
+        Fmt("The factor graph stopped in a fit whose mean GNSS velocity NIS is %.3g (about 2 "
+            "or less at the truth) with %.1f %% of the epochs beyond the robust scale (at most "
+            "%.0f %% for a fit with outliers): a local minimum, no estimate.",
+            mean_nis, 100.0 * beyond_share, 100.0 * kMaxOutlierShare));
   }
 
   // --- uncertainty and observability ---
@@ -783,6 +791,7 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   fig("chi2_per_residual", chi2_per_residual);
   fig("gnss_mean_nis", mean_nis);
   fig("gnss_capped_mean_nis", capped_mean_nis);
+  fig("gnss_share_beyond_robust_scale", beyond_share);
   fig("rank_deficient", obs.rank_deficient ? 1.0 : 0.0);
   fig("covariance_ok", cov_ok ? 1.0 : 0.0);
   for (int i = 0; i < 3; ++i)
@@ -808,7 +817,8 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   fig("information_s", info_s);
   fig("covariance_from_ceres", o.covariance == SmootherCovariance::kCeres ? 1.0 : 0.0);
 
-  const Vec3 d = drift_b * kToDegH, s = est.sigma_b * kToDegH;
+  // The reported estimate (NaN where there is none), never the value a failed solve stopped at.
+  const Vec3 d = est.drift_b * kToDegH, s = est.sigma_b * kToDegH;
   std::string& sum = est.summary;
   sum =
       Fmt("smoother: factor graph over %.0f nodes (IMU preintegration, ARW %.4g deg/sqrt(h), "
@@ -830,7 +840,12 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
                          gn_iterations, passes);
   sum += Fmt("GNSS epochs: %.0f used, %.0f down-weighted by the robust loss\n",
              static_cast<double>(diag.updates), static_cast<double>(diag.rejected));
-  if (!converged) diag.notes.push_back("The factor graph did not converge: " + ceres_message);
+  if (!converged) {
+    diag.notes.push_back("The factor graph did not converge (no estimate): " + ceres_message);
+    diag.notes.push_back(
+        Fmt("The drift it stopped at was %.1f / %.1f / %.1f deg/h (not an estimate).",
+            drift_b.x() * kToDegH, drift_b.y() * kToDegH, drift_b.z() * kToDegH));
+  }
   if (!cov_ok) diag.notes.push_back("the drift information is singular: no covariance");
   for (const std::string& line : obs.lines) diag.notes.push_back(line);
   for (const std::string& line : diag.notes) sum += line + "\n";
