@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/core/format.h"
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/kalman_track.h"
@@ -41,13 +42,6 @@ constexpr double kMaxOutlierShare = 0.05;
 
 double Seconds(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string Fmt(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0,
-                double e = 0.0, double f = 0.0) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c, d, e, f);
-  return buf;
 }
 
 struct Node {
@@ -663,10 +657,10 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   if (converged && !fits) {
     converged = false;
     diag.notes.push_back(
-        Fmt("The factor graph stopped in a fit whose mean GNSS velocity NIS is %.3g (about 2 "
-            "or less at the truth) with %.1f %% of the epochs beyond the robust scale (at most "
-            "%.0f %% for a fit with outliers): a local minimum, no estimate.",
-            mean_nis, 100.0 * beyond_share, 100.0 * kMaxOutlierShare));
+        Format("The factor graph stopped in a fit whose mean GNSS velocity NIS is %.3g (about 2 "
+               "or less at the truth) with %.1f %% of the epochs beyond the robust scale (at most "
+               "%.0f %% for a fit with outliers): a local minimum, no estimate.",
+               mean_nis, 100.0 * beyond_share, 100.0 * kMaxOutlierShare));
   }
 
   // --- uncertainty and observability ---
@@ -820,31 +814,33 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   // The reported estimate (NaN where there is none), never the value a failed solve stopped at.
   const Vec3 d = est.drift_b * kToDegH, s = est.sigma_b * kToDegH;
   std::string& sum = est.summary;
-  sum =
-      Fmt("smoother: factor graph over %.0f nodes (IMU preintegration, ARW %.4g deg/sqrt(h), "
-          "VRW %.4g m/s/sqrt(h))",
-          static_cast<double>(nodes.size()), o.arw_deg_per_sqrt_h, o.vrw_mps_per_sqrt_h);
+  sum = Format(
+      "smoother: factor graph over %.0f nodes (IMU preintegration, ARW %.4g deg/sqrt(h), "
+      "VRW %.4g m/s/sqrt(h))",
+      static_cast<double>(nodes.size()), o.arw_deg_per_sqrt_h, o.vrw_mps_per_sqrt_h);
   if (robust) {
     sum += o.robust_loss == SmootherRobustLoss::kHuber ? ", Huber" : ", Cauchy";
-    sum += Fmt(" loss at %.3g sigma.\n", o.robust_loss_scale);
+    sum += Format(" loss at %.3g sigma.\n", o.robust_loss_scale);
   } else {
     sum += ", no robust loss.\n";
   }
-  sum += Fmt("drift [deg/h]: x %.4f +/- %.4f, y %.4f +/- %.4f, z %.4f +/- %.4f\n", d.x(), s.x(),
-             d.y(), s.y(), d.z(), s.z());
-  sum += converged ? Fmt("converged in %.0f Gauss-Newton iteration(s), %.0f preintegration "
+  sum += Format("drift [deg/h]: x %.4f +/- %.4f, y %.4f +/- %.4f, z %.4f +/- %.4f\n", d.x(), s.x(),
+                d.y(), s.y(), d.z(), s.z());
+  sum += converged ? Format(
+                         "converged in %d Gauss-Newton iteration(s), %d preintegration "
                          "pass(es)\n",
                          gn_iterations, passes)
-                   : Fmt("NOT converged after %.0f Gauss-Newton iterations and %.0f "
+                   : Format(
+                         "NOT converged after %d Gauss-Newton iterations and %d "
                          "preintegration passes: no estimate reported\n",
                          gn_iterations, passes);
-  sum += Fmt("GNSS epochs: %.0f used, %.0f down-weighted by the robust loss\n",
-             static_cast<double>(diag.updates), static_cast<double>(diag.rejected));
+  sum += Format("GNSS epochs: %.0f used, %.0f down-weighted by the robust loss\n",
+                static_cast<double>(diag.updates), static_cast<double>(diag.rejected));
   if (!converged) {
     diag.notes.push_back("The factor graph did not converge (no estimate): " + ceres_message);
     diag.notes.push_back(
-        Fmt("The drift it stopped at was %.1f / %.1f / %.1f deg/h (not an estimate).",
-            drift_b.x() * kToDegH, drift_b.y() * kToDegH, drift_b.z() * kToDegH));
+        Format("The drift it stopped at was %.1f / %.1f / %.1f deg/h (not an estimate).",
+               drift_b.x() * kToDegH, drift_b.y() * kToDegH, drift_b.z() * kToDegH));
   }
   if (!cov_ok) diag.notes.push_back("the drift information is singular: no covariance");
   for (const std::string& line : obs.lines) diag.notes.push_back(line);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "driftlab/core/format.h"
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/ins/strapdown.h"
@@ -46,13 +47,6 @@ Eigen::Matrix3d DriftBlockInformation(const Eigen::MatrixXd& S) {
 
 /// A stopped iteration whose last step is at least this many of its own sigmas has no solution.
 constexpr double kUnsettledStepSigma = 1.0;
-
-std::string Fmt(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0,
-                double e = 0.0, double f = 0.0) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c, d, e, f);
-  return buf;
-}
 
 }  // namespace
 
@@ -333,13 +327,13 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   const long offered = diag.updates + diag.rejected;
   if (robust && offered > 0 && diag.rejected > offered / 2) {
     diag.notes.push_back(
-        Fmt("The fit down-weights %.0f of %.0f GNSS epochs (robust loss): it has "
-            "left the data (diverged), no estimate. The drift it stopped at "
-            "was %.0f / %.0f / %.0f deg/h.",
-            static_cast<double>(diag.rejected), static_cast<double>(offered),
-            units::RadPerSecToDegPerHour(est.drift_b.x()),
-            units::RadPerSecToDegPerHour(est.drift_b.y()),
-            units::RadPerSecToDegPerHour(est.drift_b.z())));
+        Format("The fit down-weights %.0f of %.0f GNSS epochs (robust loss): it has "
+               "left the data (diverged), no estimate. The drift it stopped at "
+               "was %.0f / %.0f / %.0f deg/h.",
+               static_cast<double>(diag.rejected), static_cast<double>(offered),
+               units::RadPerSecToDegPerHour(est.drift_b.x()),
+               units::RadPerSecToDegPerHour(est.drift_b.y()),
+               units::RadPerSecToDegPerHour(est.drift_b.z())));
     est.drift_b = est.sigma_b = Vec3::Constant(kNaN);
     run.converged = false;
     diag.figures.emplace_back("diverged", 1.0);
@@ -348,12 +342,12 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
     // claims has not found a solution: the drift it stopped at is no estimate (on the X-8 log
     // it stopped 200 deg/h from the filter with a sigma of 1 deg/h, still moving by 7).
     diag.notes.push_back(
-        Fmt("The iteration did not settle: its last step was %.2g times its own sigma (drift "
-            "update %.3g deg/h), no estimate. The drift it stopped at was %.0f / %.0f / %.0f "
-            "deg/h.",
-            last_step_sigma, last_step_deg_h, units::RadPerSecToDegPerHour(est.drift_b.x()),
-            units::RadPerSecToDegPerHour(est.drift_b.y()),
-            units::RadPerSecToDegPerHour(est.drift_b.z())));
+        Format("The iteration did not settle: its last step was %.2g times its own sigma (drift "
+               "update %.3g deg/h), no estimate. The drift it stopped at was %.0f / %.0f / %.0f "
+               "deg/h.",
+               last_step_sigma, last_step_deg_h, units::RadPerSecToDegPerHour(est.drift_b.x()),
+               units::RadPerSecToDegPerHour(est.drift_b.y()),
+               units::RadPerSecToDegPerHour(est.drift_b.z())));
     est.drift_b = est.sigma_b = Vec3::Constant(kNaN);
     diag.figures.emplace_back("diverged", 1.0);
   }
@@ -412,25 +406,27 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   sum = o.process_noise == SmootherProcessNoise::kZero
             ? "smoother: batch least squares, Q = 0 (initial errors and constant drifts fitted to "
               "all velocity mismatches)"
-            : Fmt("smoother: batch least squares over %.0f epochs, Q from ARW %.4g deg/sqrt(h) "
+            : Format(
+                  "smoother: batch least squares over %.0f epochs, Q from ARW %.4g deg/sqrt(h) "
                   "and VRW %.4g m/s/sqrt(h)",
                   static_cast<double>(epochs.size()), o.arw_deg_per_sqrt_h, o.vrw_mps_per_sqrt_h);
   if (robust) {
     sum += o.robust_loss == SmootherRobustLoss::kHuber ? ", Huber" : ", Cauchy";
-    sum += Fmt(" loss at %.3g sigma.\n", o.robust_loss_scale);
+    sum += Format(" loss at %.3g sigma.\n", o.robust_loss_scale);
   } else {
     sum += ", no robust loss.\n";
   }
-  sum += Fmt("drift [deg/h]: x %.4f +/- %.4f, y %.4f +/- %.4f, z %.4f +/- %.4f\n", d.x(), s.x(),
-             d.y(), s.y(), d.z(), s.z());
+  sum += Format("drift [deg/h]: x %.4f +/- %.4f, y %.4f +/- %.4f, z %.4f +/- %.4f\n", d.x(), s.x(),
+                d.y(), s.y(), d.z(), s.z());
   sum += run.converged
-             ? Fmt("converged in %.0f relinearisation(s), last drift update %.2g deg/h\n",
-                   run.iterations, last_step_deg_h)
-             : Fmt("NOT converged after %.0f relinearisations (last drift update %.2g deg/h > "
+             ? Format("converged in %d relinearisation(s), last drift update %.2g deg/h\n",
+                      run.iterations, last_step_deg_h)
+             : Format(
+                   "NOT converged after %d relinearisations (last drift update %.2g deg/h > "
                    "%.2g)\n",
                    run.iterations, last_step_deg_h, o.drift_tolerance_deg_per_h);
-  sum += Fmt("GNSS epochs: %.0f used, %.0f down-weighted by the robust loss\n",
-             static_cast<double>(diag.updates), static_cast<double>(diag.rejected));
+  sum += Format("GNSS epochs: %.0f used, %.0f down-weighted by the robust loss\n",
+                static_cast<double>(diag.updates), static_cast<double>(diag.rejected));
   if (!cov.ok) diag.notes.push_back(cov.message);
   diag.figures.emplace_back("covariance_from_ceres",
                             o.covariance == SmootherCovariance::kCeres ? 1.0 : 0.0);
@@ -441,7 +437,7 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
         "process_noise: from_imu for honest sigmas.");
   }
   if (!run.converged) {
-    diag.notes.push_back(Fmt(
+    diag.notes.push_back(Format(
         "The iteration did not converge: the last drift update was %.3g deg/h (tolerance %.3g).",
         last_step_deg_h, o.drift_tolerance_deg_per_h));
   }
