@@ -341,13 +341,16 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
     // An iteration that stopped while its step was still larger than the uncertainty it
     // claims has not found a solution: the drift it stopped at is no estimate (on the X-8 log
     // it stopped 200 deg/h from the filter with a sigma of 1 deg/h, still moving by 7).
-    diag.notes.push_back(
-        Format("The iteration did not settle: its last step was %.2g times its own sigma (drift "
-               "update %.3g deg/h), no estimate. The drift it stopped at was %.0f / %.0f / %.0f "
-               "deg/h.",
-               last_step_sigma, last_step_deg_h, units::RadPerSecToDegPerHour(est.drift_b.x()),
-               units::RadPerSecToDegPerHour(est.drift_b.y()),
-               units::RadPerSecToDegPerHour(est.drift_b.z())));
+    const std::string step =
+        std::isfinite(last_step_sigma)
+            ? Format("its last step was %.2g times its own sigma", last_step_sigma)
+            : std::string("its last step could not be weighed against its sigma");
+    diag.notes.push_back(Format(
+        "The iteration did not settle: %s (drift update %.3g deg/h), no estimate. The drift it "
+        "stopped at was %.0f / %.0f / %.0f deg/h.",
+        step.c_str(), last_step_deg_h, units::RadPerSecToDegPerHour(est.drift_b.x()),
+        units::RadPerSecToDegPerHour(est.drift_b.y()),
+        units::RadPerSecToDegPerHour(est.drift_b.z())));
     est.drift_b = est.sigma_b = Vec3::Constant(kNaN);
     diag.figures.emplace_back("diverged", 1.0);
   }

@@ -40,6 +40,12 @@ TEST(SmootherIteration, ConvergesOnMemsClassDrifts) {
       iterated.estimate.sigma_b.y() * kToDegH, iterated.estimate.sigma_b.z() * kToDegH);
   EXPECT_FALSE(single.converged);
   EXPECT_GT(e1.cwiseAbs().maxCoeff(), 1.0);  // the strained first linearisation
+  // Stopped unsettled, it is no estimate: the drift it stopped at is only in the note.
+  EXPECT_TRUE(single.estimate.drift_b.array().isNaN().all());
+  bool said = false;
+  for (const std::string& n : single.estimate.diagnostics.notes)
+    said |= n.find("The iteration did not settle") == 0;
+  EXPECT_TRUE(said);
   ASSERT_TRUE(iterated.converged);
   EXPECT_LE(iterated.iterations, 6);
   EXPECT_LT(en.cwiseAbs().maxCoeff(), 1.0);
