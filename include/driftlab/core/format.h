@@ -10,6 +10,7 @@ namespace driftlab {
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((format(printf, 1, 2)))
 #endif
-std::string Format(const char* fmt, ...);
+std::string
+Format(const char* fmt, ...);
 
 }  // namespace driftlab
