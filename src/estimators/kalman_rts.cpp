@@ -40,10 +40,8 @@ void Backward(size_t K, const Source& src, Emit&& emit) {
   }
 }
 
-/// Per-epoch vectors of full matrices.
-struct VectorSource {
-  const std::vector<const ErrMat*>& A;
-  const std::vector<const ErrMat*>& Qd;
+/// The filtered states and the predictions kept in vectors, whatever holds A and Qd.
+struct FilteredVectors {
   const std::vector<ErrVec>& x_filt;
   const std::vector<ErrMat>& P_filt;
   const std::vector<ErrVec>& x_pred;
@@ -54,34 +52,34 @@ struct VectorSource {
     *Pf = P_filt[K - 1];
   }
   template <class Mat, class Vec>
-  void Load(size_t k, Mat* Ak1, Mat* Qdk1, Vec* xpk1, Vec* xf, Mat* Pf) const {
-    *Ak1 = *A[k + 1];
-    *Qdk1 = *Qd[k + 1];
+  void LoadStates(size_t k, Vec* xpk1, Vec* xf, Mat* Pf) const {
     *xpk1 = x_pred[k + 1];
     *xf = x_filt[k];
     *Pf = P_filt[k];
   }
 };
 
-/// The open-loop filter's: A and Qd packed in its LinearizedFlight, the filtered states and
-/// predictions in vectors.
-struct FlightSource {
-  const LinearizedFlight& lin;
-  const std::vector<ErrVec>& x_filt;
-  const std::vector<ErrMat>& P_filt;
-  const std::vector<ErrVec>& x_pred;
+/// A and Qd as per-epoch full matrices.
+struct VectorSource : FilteredVectors {
+  const std::vector<const ErrMat*>& A;
+  const std::vector<const ErrMat*>& Qd;
 
   template <class Mat, class Vec>
-  void LoadLast(size_t K, Vec* xf, Mat* Pf) const {
-    *xf = x_filt[K - 1];
-    *Pf = P_filt[K - 1];
+  void Load(size_t k, Mat* Ak1, Mat* Qdk1, Vec* xpk1, Vec* xf, Mat* Pf) const {
+    *Ak1 = *A[k + 1];
+    *Qdk1 = *Qd[k + 1];
+    LoadStates(k, xpk1, xf, Pf);
   }
+};
+
+/// The open-loop filter's: A and Qd packed in its LinearizedFlight.
+struct FlightSource : FilteredVectors {
+  const LinearizedFlight& lin;
+
   template <class Mat, class Vec>
   void Load(size_t k, Mat* Ak1, Mat* Qdk1, Vec* xpk1, Vec* xf, Mat* Pf) const {
     lin.LoadTransition(k + 1, Ak1->data(), Qdk1->data());
-    *xpk1 = x_pred[k + 1];
-    *xf = x_filt[k];
-    *Pf = P_filt[k];
+    LoadStates(k, xpk1, xf, Pf);
   }
 };
 
@@ -120,7 +118,7 @@ void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<cons
   x_smooth->resize(K);
   P_smooth->resize(K);
   if (K == 0) return;
-  const VectorSource src{A, Qd, x_filt, P_filt, x_pred};
+  const VectorSource src{{x_filt, P_filt, x_pred}, A, Qd};
   Dispatch(static_cast<int>(x_filt[0].size()), K, src,
            [&](size_t k, const auto& xs, const auto& Ps) {
              (*x_smooth)[k] = xs;
@@ -133,7 +131,7 @@ void RtsBackwardPass(const std::vector<const ErrMat*>& A, const std::vector<cons
                      const std::vector<ErrVec>& x_pred, const RtsEpochFn& emit) {
   const size_t K = x_filt.size();
   if (K == 0) return;
-  const VectorSource src{A, Qd, x_filt, P_filt, x_pred};
+  const VectorSource src{{x_filt, P_filt, x_pred}, A, Qd};
   ErrVec xs;
   ErrMat Ps;
   Dispatch(static_cast<int>(x_filt[0].size()), K, src,
@@ -153,7 +151,7 @@ void RtsBackwardPass(const LinearizedFlight& lin, const std::vector<ErrVec>& x_f
   if (K == 0) return;
   if (lin.epochs.size() != K)
     throw std::logic_error("RtsBackwardPass: the flight and the filtered states differ in length");
-  const FlightSource src{lin, x_filt, P_filt, x_pred};
+  const FlightSource src{{x_filt, P_filt, x_pred}, lin};
   Dispatch(lin.num_states(), K, src, [&](size_t k, const auto& xs, const auto& Ps) {
     (*x_smooth)[k] = xs;
     (*P_smooth)[k] = Ps;
@@ -167,7 +165,7 @@ void RtsBackwardPass(const LinearizedFlight& lin, const std::vector<ErrVec>& x_f
   if (K == 0) return;
   if (lin.epochs.size() != K)
     throw std::logic_error("RtsBackwardPass: the flight and the filtered states differ in length");
-  const FlightSource src{lin, x_filt, P_filt, x_pred};
+  const FlightSource src{{x_filt, P_filt, x_pred}, lin};
   ErrVec xs;
   ErrMat Ps;
   Dispatch(lin.num_states(), K, src, [&](size_t k, const auto& xs_fixed, const auto& Ps_fixed) {
