@@ -204,9 +204,21 @@ PairedComparison ComparePaired(const HeldOutRow& row, const HeldOutRow& ref) {
 }
 
 void CompareWithBest(std::vector<HeldOutRow>* rows) {
+  // The best is the lowest RMS among the rows scored on every fold: a row that scored only the
+  // folds where it gave an estimate is measured on other data (on the X-8 .mat log the smoother
+  // scored one fold of four and looked best). Only when no row is complete do partial ones count.
+  auto complete = [](const HeldOutRow& r) {
+    return std::all_of(r.fold_failure.begin(), r.fold_failure.end(),
+                       [](const std::string& f) { return f.empty(); });
+  };
   const HeldOutRow* best = nullptr;
-  for (const HeldOutRow& r : *rows)
-    if (std::isfinite(r.rms_h_mps) && (!best || r.rms_h_mps < best->rms_h_mps)) best = &r;
+  for (const bool need_complete : {true, false}) {
+    for (const HeldOutRow& r : *rows)
+      if (std::isfinite(r.rms_h_mps) && (!need_complete || complete(r)) &&
+          (!best || r.rms_h_mps < best->rms_h_mps))
+        best = &r;
+    if (best) break;
+  }
   if (!best) return;
   const HeldOutRow ref = *best;
   for (HeldOutRow& r : *rows) r.paired = ComparePaired(r, ref);

@@ -154,5 +154,27 @@ TEST(HeldOutMems, TheTrueDriftRanksFirstAndFiveDegPerHourOffIsSignificantlyWorse
   EXPECT_TRUE(some_wrong_drift_looks_better);
 }
 
+// A row scored only on the folds where it had an estimate is measured on other data: it is not
+// the best while some row scored every fold.
+TEST(HeldOutBest, APartlyScoredRowIsNotTheBestWhileACompleteOneExists) {
+  auto row = [](const std::string& name, double rms, std::vector<std::string> failures) {
+    HeldOutRow r;
+    r.name = name;
+    r.rms_h_mps = rms;
+    r.fold_failure = std::move(failures);
+    r.block_mse_m2ps2 = {rms * rms, rms * rms};
+    return r;
+  };
+  std::vector<HeldOutRow> rows = {row("kalman", 18.9, {"", "", "", ""}),
+                                  row("smoother", 13.5, {"diverged", "diverged", "diverged", ""}),
+                                  row("raw", 29.1, {})};
+  CompareWithBest(&rows);
+  for (const HeldOutRow& r : rows) EXPECT_EQ(r.paired.best, "kalman") << r.name;
+  // With no complete row, the partial ones are all there is.
+  std::vector<HeldOutRow> partial = {row("a", 5.0, {"x", ""}), row("b", 4.0, {"", "y"})};
+  CompareWithBest(&partial);
+  EXPECT_EQ(partial[0].paired.best, "b");
+}
+
 }  // namespace
 }  // namespace driftlab
