@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/core/units.h"
 #include "driftlab/estimators/kalman_rts.h"
 #include "driftlab/estimators/kalman_track.h"
 #include "driftlab/estimators/kalman_update.h"
@@ -15,6 +16,9 @@
 namespace driftlab {
 namespace {
 
+/// An estimate this many sigmas from zero is determined, whatever its sigma (FeedbackOf).
+constexpr double kSignificantSigmas = 3.0;
+
 class ClosedLoopFilter : public InsObserver {
  public:
   ClosedLoopFilter(const Flight& f, const KalmanOptions& o, bool smooth, KalmanTrack* out)
@@ -23,6 +27,8 @@ class ClosedLoopFilter : public InsObserver {
         smooth_(smooth),
         out_(out),
         n_(o.ErrorModel().num_states()),
+        heading_limit2_(std::pow(units::DegToRad(o.feedback_heading_sigma_deg), 2)),
+        drift_limit2_(std::pow(units::DegPerHourToRadPerSec(o.feedback_drift_sigma_deg_per_h), 2)),
         prop_(o.ErrorModel(), o.propagation_interval_s),
         gate_(o.GateChi2(), o.max_gate_lockout_s),
         history_(n_) {
@@ -71,7 +77,10 @@ class ClosedLoopFilter : public InsObserver {
     KalmanTrack& tr = *out_;
     tr.x_final = x_filt_last_;
     tr.P_final = P_;
-    if (n_ == kMaxStates) tr.accel_bias_b = accel_bias_total_b_;
+    if (n_ == kMaxStates) {
+      tr.accel_bias_b = accel_bias_total_b_;
+      tr.accel_bias_b.head<2>() += x_.segment<2>(kAccelBiasX);
+    }
     if (!smooth_ || history_.empty()) return;
     tr.drift_smooth_b.resize(history_.size());
     tr.sigma_smooth_b.resize(history_.size());
@@ -155,25 +164,50 @@ class ClosedLoopFilter : public InsObserver {
     }
     x_filt_last_ = x_;
 
-    // Feedback and reset (u_k = x_k): afterwards the error state is zero.
-    const Vec3 phi_n = x_.segment<3>(kPhiE);
-    const Vec3 dv_n(x_(kDVE), x_(kDVN), 0.0);
+    // Feedback and reset of what the filter has determined (u_k = x_k on those components,
+    // docs/math/kalman.md "Feedback of what is determined"): afterwards those error states are
+    // zero; the others are carried in x (and propagated) until they are determined.
+    const ErrVec u = FeedbackOf(x_, P_);
+    const Vec3 phi_n = u.segment<3>(kPhiE);
+    const Vec3 dv_n(u(kDVE), u(kDVN), 0.0);
     if (!phi_n.isZero(0.0) || !dv_n.isZero(0.0)) ins.Correct(phi_n, dv_n);
-    drift_total_b_ += x_.segment<3>(kDriftX);
+    drift_total_b_ += u.segment<3>(kDriftX);
     ins.SetGyroDrift(drift_total_b_);
     if (n_ == kMaxStates) {
-      accel_bias_total_b_.head<2>() += x_.segment<2>(kAccelBiasX);
+      accel_bias_total_b_.head<2>() += u.segment<2>(kAccelBiasX);
       ins.SetAccelBias(accel_bias_total_b_);
     }
-    x_.setZero();
+    x_ -= u;
+    if (!x_.isZero(0.0)) ++out_->withheld_epochs;
 
     tr.t_ns.push_back(t_ns);
     tr.has_measurement.push_back(g != nullptr || zupt);
-    tr.drift_b.push_back(drift_total_b_);
+    tr.drift_b.push_back(drift_total_b_ + x_.segment<3>(kDriftX));
     tr.sigma_b.push_back(P_.diagonal().segment<3>(kDriftX).cwiseSqrt());
     tr.sigma_dv_mps.push_back(P_.diagonal().segment<2>(kDVE).cwiseSqrt());
     tr.sigma_phi_rad.push_back(P_.diagonal().segment<3>(kPhiE).cwiseSqrt());
     last_epoch_ns_ = t_ns;
+  }
+
+  /// The part of x fed back into the mechanization: every component except the heading error
+  /// or a drift that is not determined now (its sigma beyond the feedback limit and its estimate
+  /// within kSignificantSigmas of zero). Injected, such a correction is mostly noise: on a large
+  /// prior (a MEMS unit's thousands of deg/h) it turns the mechanization's heading by tens of
+  /// degrees before a turn shows it, past the error model's small angles. A significant one is
+  /// fed back whatever its sigma (the mechanization's error is then likely larger without it).
+  /// The tilt is always fed back: gravity shows it within seconds, and withheld on a real log
+  /// (Thor, 3 deg prior) it kept a 5 deg tilt in the mechanization for a minute on the ground.
+  /// The deterministic reset leaves P unchanged.
+  ErrVec FeedbackOf(const ErrVec& x, const ErrMat& P) const {
+    ErrVec u = x;
+    auto withhold = [&](int i, double limit2) {
+      const bool determined =
+          P(i, i) <= limit2 || x(i) * x(i) > kSignificantSigmas * kSignificantSigmas * P(i, i);
+      if (!determined) u(i) = 0.0;
+    };
+    withhold(kPhiU, heading_limit2_);
+    for (int i = 0; i < 3; ++i) withhold(kDriftX + i, drift_limit2_);
+    return u;
   }
 
   const Flight& flight_;
@@ -181,6 +215,8 @@ class ClosedLoopFilter : public InsObserver {
   const bool smooth_;
   KalmanTrack* out_;
   const int n_;
+  const double heading_limit2_,
+      drift_limit2_;  ///< feedback limits, squared sigmas (rad^2, rad^2/s^2)
   ErrorModelPropagator prop_;
   GateLockout gate_;
   ErrMat P0_;  ///< the prior, added back after a gate lock-out

@@ -123,6 +123,7 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   dg.figures.push_back({"zupt_updates", static_cast<double>(tr.zupt_updates)});
   dg.figures.push_back({"zupt_rejected", static_cast<double>(tr.zupt_rejected)});
   dg.figures.push_back({"vertical_drift_updates", static_cast<double>(tr.vertical_drift_updates)});
+  if (closed) dg.figures.push_back({"withheld_epochs", static_cast<double>(tr.withheld_epochs)});
   if (tr.zupt_updates + tr.zupt_rejected > 0)
     dg.notes.push_back(
         Format("stationary: %ld zero-velocity updates (%ld rejected by the gate) and "

@@ -65,6 +65,11 @@ bool KalmanOptions::Validate(std::string* why) const {
       return fail(
           "initial sigmas (drift_sigma_deg_per_h, attitude_sigma_deg, heading_sigma_deg, "
           "velocity_sigma_mps, accel_bias_sigma_mps2) must be in (0, 1e5]");
+  if (!(feedback_heading_sigma_deg > 0.0 && feedback_heading_sigma_deg <= 180.0))
+    return fail("feedback_heading_sigma_deg must be in (0, 180]");
+  if (!(feedback_drift_sigma_deg_per_h > 0.0 &&
+        feedback_drift_sigma_deg_per_h <= units::kMaxDriftDegPerH))
+    return fail("feedback_drift_sigma_deg_per_h must be in (0, 1e5]");
   const double nonneg[] = {arw_deg_per_sqrt_h, vrw_mps_per_sqrt_h, drift_rw_deg_per_h_per_sqrt_h,
                            accel_bias_rw_mps2_per_sqrt_h, gnss_sigma_v_mps};
   for (double x : nonneg)

@@ -60,6 +60,8 @@ vrw_mps_per_sqrt_h: 0.06
 drift_rw_deg_per_h_per_sqrt_h: 0.6
 accel_bias_rw_mps2_per_sqrt_h: 0.0012
 gnss_sigma_v_mps: 0.1
+feedback_heading_sigma_deg: 5.0
+feedback_drift_sigma_deg_per_h: 300.0
 )");
   EXPECT_EQ(o.mode, KalmanMode::kOpenLoop);
   EXPECT_EQ(o.model, ErrorModelKind::kPaper);
@@ -70,6 +72,8 @@ gnss_sigma_v_mps: 0.1
   EXPECT_DOUBLE_EQ(o.GateChi2(), 9.21);
   EXPECT_DOUBLE_EQ(o.history_interval_s, 0.0);
   EXPECT_DOUBLE_EQ(o.gnss_sigma_v_mps, 0.1);
+  EXPECT_DOUBLE_EQ(o.feedback_heading_sigma_deg, 5.0);
+  EXPECT_DOUBLE_EQ(o.feedback_drift_sigma_deg_per_h, 300.0);
 
   const ErrorModelOptions m = o.ErrorModel();
   EXPECT_EQ(m.kind, ErrorModelKind::kPaper);
@@ -116,6 +120,16 @@ TEST(KalmanOptions, ValidateRejectsNonsense) {
   o = KalmanOptions{};
   o.gate_chi2 = std::nan("");
   EXPECT_FALSE(o.Validate(&why));
+  o = KalmanOptions{};
+  o.feedback_heading_sigma_deg = 0.0;
+  EXPECT_FALSE(o.Validate(&why));
+  EXPECT_NE(why.find("feedback_heading_sigma_deg"), std::string::npos);
+  o = KalmanOptions{};
+  o.feedback_drift_sigma_deg_per_h = std::nan("");
+  EXPECT_FALSE(o.Validate(&why));
+  EXPECT_NE(why.find("feedback_drift_sigma_deg_per_h"), std::string::npos);
+  EXPECT_NE(ErrorOf("feedback_drift_sigma_deg_per_h: -1").find("feedback_drift_sigma_deg_per_h"),
+            std::string::npos);
 }
 
 }  // namespace

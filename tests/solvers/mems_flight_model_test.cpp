@@ -1,11 +1,12 @@
 // A MEMS-class flight whose file gives only `imu: {grade: mems, arw_deg_per_sqrt_h: 0.3,
-// vrw_mps_per_sqrt_h: 0.3}` (issue 12): the smoother, started from that flight model, lands
-// within 2 sigma of the truth with sigmas at the ARW floor ARW/sqrt(T) (0.52 deg/h for 20
-// minutes; within 1.5x of it on x and y), and over 20 seeds its errors match its sigmas (average
-// NEES inside the 95 % band). Without the flight model it claimed 0.02-0.04 deg/h.
-// The Kalman filter (accelerometer-bias states on, the mems grade's default) is within 3 sigma
-// on seeds 2 and 3; on seed 1 of this turn-heavy flight (15 deg/s turns all along) the closed
-// loop diverges from the mems-grade prior (errors of 1e6 deg/h) and must say so: no estimate.
+// vrw_mps_per_sqrt_h: 0.3}` (issue 12): the smoother and the Kalman filter (accelerometer-bias
+// states on, the default), started from that flight model, land within 2 sigma of the truth with
+// sigmas at the ARW floor ARW/sqrt(T) (0.52 deg/h for 20 minutes; within 1.5x of it on x and y),
+// and over 20 seeds their errors match their sigmas (average NEES inside the 95 % band).
+// Without the flight model the smoother claimed 0.02-0.04 deg/h. Before the filter fed back only
+// what it had determined (kalman.feedback_*), its closed loop diverged on seed 1 of this
+// turn-heavy flight: the 5000 deg/h prior let a z drift of -7000 deg/h into the mechanization in
+// the first straight, and the heading was 50 deg off at the first turn.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,6 +59,15 @@ Result Smoother(const io::FlightSetup& s) {
   return {(r.estimate.drift_b - *s.flight.truth_drift_b) * k, r.estimate.sigma_b * k};
 }
 
+Result Kalman(const io::FlightSetup& s) {
+  EXPECT_TRUE(s.kalman.accel_bias_states);  // the default
+  const DriftEstimate k = KalmanEstimator(s.kalman, false).Run(s.flight);
+  EXPECT_TRUE(k.drift_b.allFinite())
+      << (k.diagnostics.notes.empty() ? std::string() : k.diagnostics.notes.back());
+  const double c = units::kRadPerSecToDegPerHour;
+  return {(k.drift_b - *s.flight.truth_drift_b) * c, k.sigma_b * c};
+}
+
 void Print(const char* what, const Result& r) {
   std::printf("%-9s error [%7.3f %7.3f %7.3f] sigma [%.3f %.3f %.3f] deg/h\n", what,
               r.error_deg_h.x(), r.error_deg_h.y(), r.error_deg_h.z(), r.sigma_deg_h.x(),
@@ -71,7 +81,8 @@ TEST(MemsFlightModel, GradeMemsGivesSigmasAtTheArwFloorAndEstimatesWithinTwoSigm
   const io::FlightSetup s = MemsFlight(sc, 1, dir, true);
   EXPECT_EQ(s.flight.model.grade, "mems");
   const double floor = kArwDegPerSqrtH / std::sqrt(kDurationS / 3600.0);  // 0.52 deg/h
-  for (const auto& [name, r] : {std::pair<const char*, Result>{"smoother", Smoother(s)}}) {
+  for (const auto& [name, r] : {std::pair<const char*, Result>{"smoother", Smoother(s)},
+                                std::pair<const char*, Result>{"kalman", Kalman(s)}}) {
     SCOPED_TRACE(name);
     Print(name, r);
     for (int i = 0; i < 3; ++i) {
@@ -88,54 +99,45 @@ TEST(MemsFlightModel, GradeMemsGivesSigmasAtTheArwFloorAndEstimatesWithinTwoSigm
       << u.flight.model.notes[0];
 }
 
-TEST(MemsFlightModel, NeesOfTwentySeedsIsInsideTheBandForTheSmoother) {
+TEST(MemsFlightModel, NeesOfTwentySeedsIsInsideTheBandForTheSmootherAndTheFilter) {
   const sim::Scenario sc = MemsTwentyMinutes();
   constexpr int kSeeds = 20;
-  double nees_smoother = 0.0;
+  double nees_smoother = 0.0, nees_kalman = 0.0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
     test::TempDir dir("mems_nees_" + std::to_string(seed));
     const io::FlightSetup s = MemsFlight(sc, static_cast<std::uint64_t>(seed), dir, true);
     const Result m = Smoother(s);
     nees_smoother += m.error_deg_h.cwiseQuotient(m.sigma_deg_h).squaredNorm();
+    const Result k = Kalman(s);
+    nees_kalman += k.error_deg_h.cwiseQuotient(k.sigma_deg_h).squaredNorm();
   }
   // The sum of 20 NEES of 3 drifts ~ chi2(60): 2.5 % and 97.5 % points 40.48 and 83.30.
-  std::printf("MEMS 20 seeds: average NEES of the smoother %.2f (band [%.2f, %.2f])\n",
-              nees_smoother / kSeeds, 40.48 / kSeeds, 83.30 / kSeeds);
+  std::printf("MEMS 20 seeds: average NEES smoother %.2f, kalman %.2f (band [%.2f, %.2f])\n",
+              nees_smoother / kSeeds, nees_kalman / kSeeds, 40.48 / kSeeds, 83.30 / kSeeds);
   EXPECT_GT(nees_smoother, 40.48);
   EXPECT_LT(nees_smoother, 83.30);
+  EXPECT_GT(nees_kalman, 40.48);
+  EXPECT_LT(nees_kalman, 83.30);
 }
 
-}  // namespace
-}  // namespace driftlab
-
-namespace driftlab {
-namespace {
-TEST(MemsFlightModel, TheKalmanFilterIsWithinThreeSigmaOrSaysItDiverged) {
-  // From the mems-grade prior (5000 deg/h) on this turn-heavy flight the closed loop diverges on
-  // some seeds (seed 1: errors of 1e6 deg/h): it must then say so and give no number.
+TEST(MemsFlightModel, FeedingBackUndeterminedCorrectionsDivergesAndTheFilterSaysSo) {
+  // The closed loop of before: every correction fed back at once (limits at their maxima). On
+  // seed 1 it diverges (errors of 1e6 deg/h); it must then say so and give no number. With the
+  // default limits the same flight is within 2 sigma (the test above).
   const sim::Scenario sc = MemsTwentyMinutes();
-  int estimates = 0;
-  for (int seed = 1; seed <= 3; ++seed) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    test::TempDir dir("mems_kalman_" + std::to_string(seed));
-    const io::FlightSetup s = MemsFlight(sc, static_cast<std::uint64_t>(seed), dir, true);
-    EXPECT_TRUE(s.kalman.accel_bias_states);  // the default
-    const DriftEstimate k = KalmanEstimator(s.kalman, false).Run(s.flight);
-    const Vec3 e = (k.drift_b - *s.flight.truth_drift_b) * units::kRadPerSecToDegPerHour;
-    const Vec3 sg = k.sigma_b * units::kRadPerSecToDegPerHour;
-    std::printf("kalman seed %d: error [%.3f %.3f %.3f] sigma [%.3f %.3f %.3f] deg/h\n", seed,
-                e.x(), e.y(), e.z(), sg.x(), sg.y(), sg.z());
-    if (!k.drift_b.allFinite()) {
-      EXPECT_TRUE(k.drift_b.array().isNaN().all());
-      bool said = false;
-      for (const std::string& n : k.diagnostics.notes) said |= n.find("The filter diverged") == 0;
-      EXPECT_TRUE(said);
-      continue;
-    }
-    ++estimates;
-    for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(e(i)), 3.0 * sg(i)) << "axis " << i;
-  }
-  EXPECT_GE(estimates, 2);
+  test::TempDir dir("mems_kalman_feedback");
+  const io::FlightSetup s = MemsFlight(sc, 1, dir, true);
+  KalmanOptions all = s.kalman;
+  all.feedback_heading_sigma_deg = 180.0;
+  all.feedback_drift_sigma_deg_per_h = 1.0e5;
+  const DriftEstimate k = KalmanEstimator(all, false).Run(s.flight);
+  EXPECT_TRUE(k.drift_b.array().isNaN().all());
+  bool said = false;
+  for (const std::string& n : k.diagnostics.notes) said |= n.find("The filter diverged") == 0;
+  EXPECT_TRUE(said);
+  EXPECT_TRUE(KalmanEstimator(s.kalman, false).Run(s.flight).drift_b.allFinite());
 }
+
 }  // namespace
 }  // namespace driftlab

@@ -26,6 +26,9 @@
 //     drift_rw_deg_per_h_per_sqrt_h: 0.0       # optional random walk of the drifts
 //     accel_bias_rw_mps2_per_sqrt_h: 0.0       # optional random walk of the accel biases
 //     gnss_sigma_v_mps: 0.0        # > 0: overrides the GNSS velocity sigma of the flight
+//     feedback_heading_sigma_deg: 2.0       # closed loop: the heading correction is fed back
+//                                           # once its sigma is below this (or it is > 3 sigma)
+//     feedback_drift_sigma_deg_per_h: 120.0 # closed loop: the same for each drift
 #pragma once
 
 #include <string>
@@ -60,6 +63,12 @@ struct KalmanOptions {
   double drift_rw_deg_per_h_per_sqrt_h = 0.0;
   double accel_bias_rw_mps2_per_sqrt_h = 0.0;
   double gnss_sigma_v_mps = 0.0;
+  /// Closed loop: the heading and drift corrections are fed back into the mechanization while
+  /// the filter has determined them (sigma below the limit, or the estimate beyond 3 sigma);
+  /// otherwise they are carried in the error state. The drift limit is the heading limit over
+  /// one minute (docs/math/kalman.md "Feedback of what is determined").
+  double feedback_heading_sigma_deg = 2.0;
+  double feedback_drift_sigma_deg_per_h = 120.0;
 
   /// The error model (SI) these options describe.
   ErrorModelOptions ErrorModel() const;

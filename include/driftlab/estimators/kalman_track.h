@@ -45,6 +45,7 @@ struct KalmanTrack {
   long forced_updates = 0;  ///< of the updates, taken ungated after a gate lock-out
   long zupt_updates = 0, zupt_rejected = 0;  ///< zero-velocity updates while stationary
   long vertical_drift_updates = 0;           ///< static drift along the vertical, one per segment
+  long withheld_epochs = 0;  ///< closed loop: epochs ending with a correction not yet fed back
   /// Final accelerometer bias estimate [bx, by, 0] (m/s^2; NaN without accel_bias_states).
   Vec3 accel_bias_b = Vec3::Constant(kNaN);
   ErrVec x_final;  ///< final error state (open loop: the estimate; closed loop: pre-reset)
