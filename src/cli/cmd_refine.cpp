@@ -3,6 +3,7 @@
 // the estimate itself (drift.csv, summary.json).
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "commands.h"
@@ -43,6 +44,16 @@ void AddRefineCommand(CLI::App& app) {
                  flight.DurationS());
     const auto t0 = std::chrono::steady_clock::now();
     solvers::SmootherRun run = solvers::RunSmoother(flight, setup.smoother);
+    // The product is the log with the correction removed: a smoother that gave no estimate (it
+    // failed, diverged or did not settle) has no correction to remove, only where it stopped.
+    if (!run.estimate.drift_b.array().isFinite().any()) {
+      std::fprintf(stderr, "%s\n", run.estimate.summary.c_str());
+      for (const std::string& n : run.estimate.diagnostics.notes)
+        std::fprintf(stderr, "  %s\n", n.c_str());
+      throw std::runtime_error(
+          "refine: the smoother gave no estimate (see above), so there is no drift to remove: "
+          "nothing was written");
+    }
     const std::vector<ImuSample> imu = solvers::CorrectedImu(flight, run.drift_b, run.accel_bias_b);
     const std::vector<NavState> nav = solvers::RefinedTrajectory(flight, run);
     run.estimate.wall_s =

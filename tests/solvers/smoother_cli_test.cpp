@@ -106,5 +106,23 @@ TEST(SmootherCli, BadSmootherKeyIsAnInputErrorAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
+TEST(SmootherCli, RefineWithoutAnEstimateWritesNothing) {
+  // One linear iteration cannot be weighed against its sigma: the smoother gives no estimate
+  // ("did not settle"), and refine must not write a log corrected by where it stopped.
+  const test::TempDir dir("smoother_cli_no_estimate");
+  WriteFlight(dir, "smoother: {formulation: linear, max_iterations: 1}\n", 1);
+  const std::string yaml = dir / "flight/flight.yaml";
+  const test::CliResult est =
+      test::RunCli("estimate " + yaml + " --method smoother --out " + (dir / "est"));
+  ASSERT_EQ(est.exit_code, 0) << est.output;
+  EXPECT_NE(test::ReadFile(dir / "est/summary.json").find("\"verdict\": \"failed\""),
+            std::string::npos);
+  const test::CliResult r = test::RunCli("refine " + yaml + " --out " + (dir / "ref"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("the smoother gave no estimate"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("did not settle"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "ref"));
+}
+
 }  // namespace
 }  // namespace driftlab
