@@ -1,6 +1,7 @@
 // The relinearisation (Gauss-Newton on the nonlinear problem): on a MEMS-class flight (tens of
 // deg/h) one linear solve about the raw gyros is not enough, the iteration converges to within
-// 1 deg/h; and the Q = 0 variant fits the same flight with its documented caveat.
+// 1 deg/h; and the Q = 0 variant fits the same flight with its documented caveat (on the linear
+// formulation also when the factor graph, the default, is asked for).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,6 +26,10 @@ TEST(SmootherIteration, ConvergesOnMemsClassDrifts) {
   const sim::SimOutput sim = sim::Simulate(sc, {});
   const Flight flight = sim::ToFlight(sim);
   SmootherOptions o = test::SmootherNoiseOf(sc);
+  // The relinearisation of the linear formulation about the raw gyros (single shooting). The
+  // factor graph starts from the Kalman filter's drift instead, so its first pass is already
+  // there: FactorGraphSmoother.MemsFlightInAtMostFiveIterations is its counterpart.
+  o.formulation = SmootherFormulation::kLinear;
 
   SmootherOptions one = o;
   one.max_iterations = 1;
@@ -86,10 +91,15 @@ TEST(SmootherIteration, ZeroProcessNoiseFitsInitialErrorsAndDrifts) {
   for (const auto& [k, v] : run.estimate.diagnostics.figures)
     if (k == "parameters") params = v;
   EXPECT_EQ(params, 8.0);
-  bool caveat = false;
-  for (const std::string& n : run.estimate.diagnostics.notes)
+  bool caveat = false, linear_note = false;
+  for (const std::string& n : run.estimate.diagnostics.notes) {
     caveat |= n.find("Q = 0") != std::string::npos;
+    linear_note |= n.find("ran formulation: linear") != std::string::npos;
+  }
   EXPECT_TRUE(caveat);
+  // Q = 0 is the linear formulation's model: the default factor graph hands it over, and says so.
+  EXPECT_EQ(o.formulation, SmootherFormulation::kFactorGraph);
+  EXPECT_TRUE(linear_note);
 }
 
 }  // namespace

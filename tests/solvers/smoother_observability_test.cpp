@@ -87,6 +87,12 @@ TEST(SmootherObservability, ExactNullDirectionIsRankDeficient) {
 // The simulated stationary flight: sensor noise breaks the equilibrium only at the noise level,
 // so the east drift is reported as not determined (practically rank deficient) instead of being
 // given a sigma from the prior; with a heading prior it is weak but determined.
+// That the undetermined direction is body x is a statement about the linear error model about
+// the initial heading, so it is checked on formulation: linear. The factor graph (the default)
+// carries the heading itself: with no heading information at all the heading and the
+// horizontal drift trade along a whole circle (drift = measured rate - Earth rate at any
+// heading), the solve ends somewhere on it (62.7 deg from the start here) and its undetermined
+// direction is the east of that heading in the body frame, which it must report.
 TEST(SmootherObservability, StationaryFlightWithoutHeadingPriorIsReported) {
   sim::Scenario sc = test::HeliScenario();
   sc.profile = test::StraightProfile(1200.0, 0.0);
@@ -96,26 +102,35 @@ TEST(SmootherObservability, StationaryFlightWithoutHeadingPriorIsReported) {
   const Flight flight = sim::ToFlight(sim);
   SmootherOptions o = test::SmootherNoiseOf(sc);
   o.prior_heading_sigma_deg = 0.0;
+  SmootherOptions linear = o;
+  linear.formulation = SmootherFormulation::kLinear;
+  const SmootherRun none_linear = RunSmoother(flight, linear);
   const SmootherRun none = RunSmoother(flight, o);
   o.prior_heading_sigma_deg = 5.0;
   const SmootherRun with = RunSmoother(flight, o);
-  for (const SmootherRun* r : {&none, &with}) {
+  for (const SmootherRun* r : {&none_linear, &none, &with}) {
     const DriftObservability& obs = r->observability;
     std::printf(
         "heading prior %s: sigma [%.4f %.4f %.4f] deg/h, weakest %s at %.3f deg/h (%.0f x "
         "best)%s\n",
-        r == &none ? "none" : "5 deg", r->estimate.sigma_b.x() * kToDegH,
-        r->estimate.sigma_b.y() * kToDegH, r->estimate.sigma_b.z() * kToDegH,
-        DescribeBodyDirection(obs.directions[2].axis_b).c_str(),
+        r == &none_linear ? "none (linear)"
+        : r == &none      ? "none"
+                          : "5 deg",
+        r->estimate.sigma_b.x() * kToDegH, r->estimate.sigma_b.y() * kToDegH,
+        r->estimate.sigma_b.z() * kToDegH, DescribeBodyDirection(obs.directions[2].axis_b).c_str(),
         obs.directions[2].sigma_radps * kToDegH,
         obs.directions[2].sigma_radps / obs.directions[0].sigma_radps,
         r->converged ? "" : ", not converged");
   }
-  EXPECT_TRUE(none.observability.rank_deficient);
-  EXPECT_EQ(none.observability.directions[2].status, DriftDirection::Status::kUndetermined);
-  EXPECT_GT(std::abs(none.observability.directions[2].axis_b.x()), 0.9);
-  EXPECT_NE(none.estimate.summary.find("RANK DEFICIENT: "), std::string::npos)
-      << none.estimate.summary;
+  for (const SmootherRun* r : {&none_linear, &none}) {
+    EXPECT_TRUE(r->observability.rank_deficient);
+    EXPECT_EQ(r->observability.directions[2].status, DriftDirection::Status::kUndetermined);
+    EXPECT_NE(r->estimate.summary.find("RANK DEFICIENT: "), std::string::npos)
+        << r->estimate.summary;
+  }
+  EXPECT_GT(std::abs(none_linear.observability.directions[2].axis_b.x()), 0.9);
+  // The factor graph's undetermined direction is horizontal (the heading-drift circle).
+  EXPECT_LT(std::abs(none.observability.directions[2].axis_b.z()), 0.1);
   EXPECT_FALSE(with.observability.rank_deficient);
   EXPECT_TRUE(with.converged);
   // Stationary, x (east) rests on the heading prior and z is not excited: both weak, y good.

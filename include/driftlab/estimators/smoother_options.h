@@ -26,7 +26,8 @@ enum class SmootherFormulation {
   /// (single shooting); exactly the Kalman filter's model, so it is the RTS cross-check.
   kLinear,
   /// A nonlinear factor graph: a navigation state per node, IMU preintegration factors between
-  /// nodes, one constant bias block (solvers/factor_graph_smoother.h).
+  /// nodes, one constant bias block (solvers/factor_graph_smoother.h). The default. With
+  /// process_noise: zero the smoother runs the linear formulation (the Q = 0 fit is its model).
   kFactorGraph,
 };
 
@@ -46,7 +47,7 @@ struct SmootherSolverOptions {
 };
 
 struct SmootherOptions {
-  SmootherFormulation formulation = SmootherFormulation::kLinear;
+  SmootherFormulation formulation = SmootherFormulation::kFactorGraph;
   /// factor_graph: the shortest time between nodes; 0 = a node at every GNSS epoch. GNSS epochs
   /// between nodes are factors on the preceding node through a partial preintegration.
   double node_interval_s = 0.0;
