@@ -49,8 +49,10 @@ struct SmootherSolverOptions {
 struct SmootherOptions {
   SmootherFormulation formulation = SmootherFormulation::kFactorGraph;
   /// factor_graph: the shortest time between nodes; 0 = a node at every GNSS epoch. GNSS epochs
-  /// between nodes are factors on the preceding node through a partial preintegration.
-  double node_interval_s = 0.0;
+  /// between nodes are factors on the preceding node through a partial preintegration. 1 s by
+  /// default: at 10-Hz GNSS a node per epoch costs 5x the time and memory for the same drifts
+  /// (docs/math/factor_graph.md, "Cost").
+  double node_interval_s = 1.0;
   /// factor_graph: GNSS position factors (horizontal and height) beside the velocity factors.
   /// Without them the height still has a GNSS height factor (as the damped vertical channel).
   bool use_gnss_position = false;
