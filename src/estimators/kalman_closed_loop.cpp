@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "driftlab/core/earth.h"
+#include "driftlab/core/format.h"
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/kalman_rts.h"
 #include "driftlab/estimators/kalman_track.h"
@@ -200,6 +201,7 @@ class ClosedLoopFilter : public InsObserver {
   /// The deterministic reset leaves P unchanged.
   ErrVec FeedbackOf(const ErrVec& x, const ErrMat& P) const {
     ErrVec u = x;
+    if (opt_.feedback != KalmanFeedback::kDetermined) return u;
     auto withhold = [&](int i, double limit2) {
       const bool determined =
           P(i, i) <= limit2 || x(i) * x(i) > kSignificantSigmas * kSignificantSigmas * P(i, i);
@@ -237,14 +239,39 @@ class ClosedLoopFilter : public InsObserver {
   std::vector<Vec3> drift_before_;
 };
 
-}  // namespace
-
-KalmanTrack RunKalmanClosedLoop(const Flight& flight, const KalmanOptions& o, bool smooth) {
+KalmanTrack RunOnce(const Flight& flight, const KalmanOptions& o, bool smooth) {
   KalmanTrack tr;
   Strapdown ins(flight.initial);
   ClosedLoopFilter filter(flight, o, smooth, &tr);
   RunInertial(flight, ins, &filter);
   filter.Finish();
+  return tr;
+}
+
+}  // namespace
+
+KalmanTrack RunKalmanClosedLoop(const Flight& flight, const KalmanOptions& o, bool smooth) {
+  KalmanTrack tr = RunOnce(flight, o, smooth);
+  if (o.feedback != KalmanFeedback::kAuto) return tr;
+  const std::string why = KalmanDivergence(tr, o, smooth);
+  if (why.empty()) return tr;
+  // Feeding back every correction diverged: on a prior far wider than the sensor's real drifts
+  // the undetermined corrections were noise that turned the heading (docs/math/kalman.md).
+  KalmanOptions det = o;
+  det.feedback = KalmanFeedback::kDetermined;
+  KalmanTrack tr2 = RunOnce(flight, det, smooth);
+  const std::string why2 = KalmanDivergence(tr2, det, smooth);
+  if (why2.empty()) {
+    tr2.feedback_note = Format(
+        "feeding back every correction the filter diverged (%s); it was run again feeding back "
+        "only the corrections it had determined (kalman.feedback: auto), and this is that run",
+        why.c_str());
+    return tr2;
+  }
+  tr.feedback_note = Format(
+      "the filter diverged feeding back every correction (%s) and feeding back only the "
+      "determined ones (%s)",
+      why.c_str(), why2.c_str());
   return tr;
 }
 

@@ -13,12 +13,6 @@
 #include "driftlab/ins/stationary_detector.h"
 
 namespace driftlab {
-namespace {
-
-/// A final drift beyond this many prior sigmas is a diverged filter, not an estimate.
-constexpr double kDivergedPriorSigmas = 5.0;
-
-}  // namespace
 
 DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -31,6 +25,8 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   const bool closed = o.mode == KalmanMode::kClosedLoop;
   KalmanTrack tr =
       closed ? RunKalmanClosedLoop(flight, o, smooth_) : RunKalmanOpenLoop(flight, o, smooth_);
+  std::string diverged = KalmanDivergence(tr, o, smooth_);
+  const std::string& restart_note = tr.feedback_note;
 
   DriftEstimate e;
   e.method = name();
@@ -55,16 +51,6 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   // The filter estimates every axis: a NaN here is an overflow, never "not estimated".
   const std::string failure = NumericalFailure(e, /*every_axis=*/true);
   if (!failure.empty()) throw std::runtime_error(name() + ": " + failure);
-  // A filter that left its own prior far behind, or gated most of the GNSS, diverged: what it
-  // ends with is no estimate (issue 14: never a diverged number).
-  const double prior_radps = units::DegPerHourToRadPerSec(o.drift_sigma_deg_per_h);
-  std::string diverged;
-  if (e.drift_b.cwiseAbs().maxCoeff() > kDivergedPriorSigmas * prior_radps)
-    diverged = Format("a drift of %.0f deg/h, more than %.0f times the prior sigma of %.0f deg/h",
-                      e.drift_b.cwiseAbs().maxCoeff() * units::kRadPerSecToDegPerHour,
-                      kDivergedPriorSigmas, o.drift_sigma_deg_per_h);
-  else if (tr.gnss_epochs >= 10 && tr.rejected > tr.gnss_epochs / 2)
-    diverged = Format("%ld of %ld GNSS epochs rejected by the gate", tr.rejected, tr.gnss_epochs);
 
   EstimatorDiagnostics& dg = e.diagnostics;
   dg.gnss_epochs = tr.gnss_epochs;
@@ -123,7 +109,11 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   dg.figures.push_back({"zupt_updates", static_cast<double>(tr.zupt_updates)});
   dg.figures.push_back({"zupt_rejected", static_cast<double>(tr.zupt_rejected)});
   dg.figures.push_back({"vertical_drift_updates", static_cast<double>(tr.vertical_drift_updates)});
-  if (closed) dg.figures.push_back({"withheld_epochs", static_cast<double>(tr.withheld_epochs)});
+  if (closed) {
+    dg.figures.push_back({"withheld_epochs", static_cast<double>(tr.withheld_epochs)});
+    dg.figures.push_back({"feedback_restarted", restart_note.empty() ? 0.0 : 1.0});
+  }
+  if (!restart_note.empty()) dg.notes.push_back(restart_note);
   if (tr.zupt_updates + tr.zupt_rejected > 0)
     dg.notes.push_back(
         Format("stationary: %ld zero-velocity updates (%ld rejected by the gate) and "

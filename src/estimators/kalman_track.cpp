@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "driftlab/core/format.h"
+#include "driftlab/core/units.h"
+
 namespace driftlab {
 namespace {
 
@@ -32,7 +35,24 @@ Vec3 Settling(size_t size, const TimeOf& t, const DriftOf& drift, const Vec3& fi
   return t_s;
 }
 
+/// A final drift beyond this many prior sigmas is a diverged filter, not an estimate.
+constexpr double kDivergedPriorSigmas = 5.0;
+
 }  // namespace
+
+std::string KalmanDivergence(const KalmanTrack& tr, const KalmanOptions& o, bool smooth) {
+  const std::vector<Vec3>& d = smooth ? tr.drift_smooth_b : tr.drift_b;
+  if (d.empty()) return "";
+  const double prior_radps = units::DegPerHourToRadPerSec(o.drift_sigma_deg_per_h);
+  const double end = d.back().cwiseAbs().maxCoeff();
+  if (end > kDivergedPriorSigmas * prior_radps)
+    return Format("a drift of %.0f deg/h, more than %.0f times the prior sigma of %.0f deg/h",
+                  end * units::kRadPerSecToDegPerHour, kDivergedPriorSigmas,
+                  o.drift_sigma_deg_per_h);
+  if (tr.gnss_epochs >= 10 && tr.rejected > tr.gnss_epochs / 2)
+    return Format("%ld of %ld GNSS epochs rejected by the gate", tr.rejected, tr.gnss_epochs);
+  return "";
+}
 
 Vec3 SettlingTimeS(const std::vector<DriftHistorySample>& history, const Vec3& final_b,
                    const Vec3& band_b) {

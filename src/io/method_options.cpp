@@ -34,6 +34,13 @@ void LoadKalmanOptions(YamlMap& m, KalmanOptions* o) {
   m.Get("accel_bias_rw_mps2_per_sqrt_h", &o->accel_bias_rw_mps2_per_sqrt_h,
         Range::NonNegative(10.0));
   m.Get("gnss_sigma_v_mps", &o->gnss_sigma_v_mps, Range::NonNegative(100.0));
+  s = o->feedback == KalmanFeedback::kAll          ? "all"
+      : o->feedback == KalmanFeedback::kDetermined ? "determined"
+                                                   : "auto";
+  if (m.GetEnum("feedback", {"auto", "all", "determined"}, &s))
+    o->feedback = s == "all"          ? KalmanFeedback::kAll
+                  : s == "determined" ? KalmanFeedback::kDetermined
+                                      : KalmanFeedback::kAuto;
   m.Get("feedback_heading_sigma_deg", &o->feedback_heading_sigma_deg, Range::Positive(180.0));
   m.Get("feedback_drift_sigma_deg_per_h", &o->feedback_drift_sigma_deg_per_h,
         Range::Positive(units::kMaxDriftDegPerH));
@@ -172,6 +179,9 @@ YAML::Node KalmanOptionsYaml(const KalmanOptions& o) {
   n["drift_rw_deg_per_h_per_sqrt_h"] = o.drift_rw_deg_per_h_per_sqrt_h;
   n["accel_bias_rw_mps2_per_sqrt_h"] = o.accel_bias_rw_mps2_per_sqrt_h;
   n["gnss_sigma_v_mps"] = o.gnss_sigma_v_mps;
+  n["feedback"] = o.feedback == KalmanFeedback::kAll          ? "all"
+                  : o.feedback == KalmanFeedback::kDetermined ? "determined"
+                                                              : "auto";
   n["feedback_heading_sigma_deg"] = o.feedback_heading_sigma_deg;
   n["feedback_drift_sigma_deg_per_h"] = o.feedback_drift_sigma_deg_per_h;
   return n;

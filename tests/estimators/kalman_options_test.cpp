@@ -34,6 +34,7 @@ TEST(KalmanOptions, DefaultsAreValidAndClosedLoop) {
   EXPECT_EQ(o.model, ErrorModelKind::kFull);
   EXPECT_EQ(o.projection, DriftProjection::kFull);
   EXPECT_TRUE(o.accel_bias_states);  // on by default; false is the paper's 8 states
+  EXPECT_EQ(o.feedback, KalmanFeedback::kAuto);
   EXPECT_EQ(o.InitialCovariance().rows(), kMaxStates);
   KalmanOptions no_gate;
   no_gate.gate_chi2 = 0.0;
@@ -60,6 +61,7 @@ vrw_mps_per_sqrt_h: 0.06
 drift_rw_deg_per_h_per_sqrt_h: 0.6
 accel_bias_rw_mps2_per_sqrt_h: 0.0012
 gnss_sigma_v_mps: 0.1
+feedback: determined
 feedback_heading_sigma_deg: 5.0
 feedback_drift_sigma_deg_per_h: 300.0
 )");
@@ -72,6 +74,7 @@ feedback_drift_sigma_deg_per_h: 300.0
   EXPECT_DOUBLE_EQ(o.GateChi2(), 9.21);
   EXPECT_DOUBLE_EQ(o.history_interval_s, 0.0);
   EXPECT_DOUBLE_EQ(o.gnss_sigma_v_mps, 0.1);
+  EXPECT_EQ(o.feedback, KalmanFeedback::kDetermined);
   EXPECT_DOUBLE_EQ(o.feedback_heading_sigma_deg, 5.0);
   EXPECT_DOUBLE_EQ(o.feedback_drift_sigma_deg_per_h, 300.0);
 
@@ -103,6 +106,7 @@ TEST(KalmanOptions, UnknownKeysAndBadValuesAreReportedTogether) {
   EXPECT_NE(err.find("drift_sigma"), std::string::npos) << err;
   EXPECT_NE(err.find("gate_chi2"), std::string::npos) << err;
   EXPECT_NE(ErrorOf("projection: heading").find("full|heading_only"), std::string::npos);
+  EXPECT_NE(ErrorOf("feedback: some").find("auto|all|determined"), std::string::npos);
 }
 
 TEST(KalmanOptions, ValidateRejectsNonsense) {

@@ -3,10 +3,11 @@
 // states on, the default), started from that flight model, land within 2 sigma of the truth with
 // sigmas at the ARW floor ARW/sqrt(T) (0.52 deg/h for 20 minutes; within 1.5x of it on x and y),
 // and over 20 seeds their errors match their sigmas (average NEES inside the 95 % band).
-// Without the flight model the smoother claimed 0.02-0.04 deg/h. Before the filter fed back only
-// what it had determined (kalman.feedback_*), its closed loop diverged on seed 1 of this
-// turn-heavy flight: the 5000 deg/h prior let a z drift of -7000 deg/h into the mechanization in
-// the first straight, and the heading was 50 deg off at the first turn.
+// Without the flight model the smoother claimed 0.02-0.04 deg/h. Feeding back every correction
+// (kalman.feedback: all) the filter diverges on seed 1 of this turn-heavy flight: the 5000 deg/h
+// prior lets a z drift of -7000 deg/h into the mechanization in the first straight, and the
+// heading is 50 deg off at the first turn; the default (auto) then filters the flight again
+// feeding back only what it has determined.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,22 +122,52 @@ TEST(MemsFlightModel, NeesOfTwentySeedsIsInsideTheBandForTheSmootherAndTheFilter
   EXPECT_LT(nees_kalman, 83.30);
 }
 
-TEST(MemsFlightModel, FeedingBackUndeterminedCorrectionsDivergesAndTheFilterSaysSo) {
-  // The closed loop of before: every correction fed back at once (limits at their maxima). On
-  // seed 1 it diverges (errors of 1e6 deg/h); it must then say so and give no number. With the
-  // default limits the same flight is within 2 sigma (the test above).
+bool HasNote(const DriftEstimate& e, const std::string& start) {
+  for (const std::string& n : e.diagnostics.notes)
+    if (n.find(start) == 0) return true;
+  return false;
+}
+
+double Figure(const DriftEstimate& e, const std::string& name) {
+  for (const auto& [n, v] : e.diagnostics.figures)
+    if (n == name) return v;
+  return kNaN;
+}
+
+TEST(MemsFlightModel,
+     FeedingBackEveryCorrectionDivergesAndAutoFiltersAgainFeedingBackTheDetermined) {
+  // feedback: all (every correction fed back at once, the closed loop of before): on seed 1 it
+  // diverges (errors of 1e6 deg/h) and must say so and give no number. feedback: determined
+  // converges (no restart), and the default, auto, runs all, sees the divergence and gives the
+  // determined run with a note; on seed 2, where all does not diverge, auto is all.
   const sim::Scenario sc = MemsTwentyMinutes();
   test::TempDir dir("mems_kalman_feedback");
   const io::FlightSetup s = MemsFlight(sc, 1, dir, true);
-  KalmanOptions all = s.kalman;
-  all.feedback_heading_sigma_deg = 180.0;
-  all.feedback_drift_sigma_deg_per_h = 1.0e5;
-  const DriftEstimate k = KalmanEstimator(all, false).Run(s.flight);
-  EXPECT_TRUE(k.drift_b.array().isNaN().all());
-  bool said = false;
-  for (const std::string& n : k.diagnostics.notes) said |= n.find("The filter diverged") == 0;
-  EXPECT_TRUE(said);
-  EXPECT_TRUE(KalmanEstimator(s.kalman, false).Run(s.flight).drift_b.allFinite());
+  ASSERT_EQ(s.kalman.feedback, KalmanFeedback::kAuto);  // the default
+  KalmanOptions all = s.kalman, det = s.kalman;
+  all.feedback = KalmanFeedback::kAll;
+  det.feedback = KalmanFeedback::kDetermined;
+  const DriftEstimate a = KalmanEstimator(all, false).Run(s.flight);
+  EXPECT_TRUE(a.drift_b.array().isNaN().all());
+  EXPECT_TRUE(HasNote(a, "The filter diverged"));
+  const DriftEstimate d = KalmanEstimator(det, false).Run(s.flight);
+  ASSERT_TRUE(d.drift_b.allFinite());
+  EXPECT_GT(Figure(d, "withheld_epochs"), 0.0);
+  const DriftEstimate u = KalmanEstimator(s.kalman, false).Run(s.flight);
+  ASSERT_TRUE(u.drift_b.allFinite());
+  EXPECT_EQ(u.drift_b, d.drift_b);
+  EXPECT_EQ(Figure(u, "feedback_restarted"), 1.0);
+  EXPECT_TRUE(HasNote(u, "feeding back every correction the filter diverged"));
+
+  test::TempDir dir2("mems_kalman_feedback_2");
+  const io::FlightSetup s2 = MemsFlight(sc, 2, dir2, true);
+  all.feedback = KalmanFeedback::kAll;
+  const DriftEstimate a2 = KalmanEstimator(all, false).Run(s2.flight);
+  const DriftEstimate u2 = KalmanEstimator(s2.kalman, false).Run(s2.flight);
+  ASSERT_TRUE(a2.drift_b.allFinite());
+  EXPECT_EQ(u2.drift_b, a2.drift_b);
+  EXPECT_EQ(Figure(u2, "feedback_restarted"), 0.0);
+  EXPECT_EQ(Figure(u2, "withheld_epochs"), 0.0);
 }
 
 }  // namespace

@@ -26,9 +26,11 @@
 //     drift_rw_deg_per_h_per_sqrt_h: 0.0       # optional random walk of the drifts
 //     accel_bias_rw_mps2_per_sqrt_h: 0.0       # optional random walk of the accel biases
 //     gnss_sigma_v_mps: 0.0        # > 0: overrides the GNSS velocity sigma of the flight
-//     feedback_heading_sigma_deg: 2.0       # closed loop: the heading correction is fed back
-//                                           # once its sigma is below this (or it is > 3 sigma)
-//     feedback_drift_sigma_deg_per_h: 120.0 # closed loop: the same for each drift
+//     feedback: auto               # closed loop: all (every correction), determined (below),
+//                                  # auto (all; if that diverges, again with determined)
+//     feedback_heading_sigma_deg: 2.0       # determined: the heading correction is fed back
+//                                           # while its sigma is below this (or it is > 3 sigma)
+//     feedback_drift_sigma_deg_per_h: 120.0 # determined: the same for each drift
 #pragma once
 
 #include <string>
@@ -38,6 +40,10 @@
 namespace driftlab {
 
 enum class KalmanMode { kOpenLoop, kClosedLoop };
+/// Closed loop: which corrections go back into the mechanization (docs/math/kalman.md,
+/// "Feedback of what is determined"). kAuto: every one; if that run diverges, the flight is
+/// filtered again with kDetermined.
+enum class KalmanFeedback { kAuto, kAll, kDetermined };
 
 struct KalmanOptions {
   KalmanMode mode = KalmanMode::kClosedLoop;
@@ -63,10 +69,11 @@ struct KalmanOptions {
   double drift_rw_deg_per_h_per_sqrt_h = 0.0;
   double accel_bias_rw_mps2_per_sqrt_h = 0.0;
   double gnss_sigma_v_mps = 0.0;
-  /// Closed loop: the heading and drift corrections are fed back into the mechanization while
-  /// the filter has determined them (sigma below the limit, or the estimate beyond 3 sigma);
-  /// otherwise they are carried in the error state. The drift limit is the heading limit over
-  /// one minute (docs/math/kalman.md "Feedback of what is determined").
+  KalmanFeedback feedback = KalmanFeedback::kAuto;
+  /// feedback: determined: the heading and drift corrections are fed back into the mechanization
+  /// while the filter has determined them (sigma below the limit, or the estimate beyond 3
+  /// sigma); otherwise they are carried in the error state. The drift limit is the heading limit
+  /// over one minute (docs/math/kalman.md "Feedback of what is determined").
   double feedback_heading_sigma_deg = 2.0;
   double feedback_drift_sigma_deg_per_h = 120.0;
 

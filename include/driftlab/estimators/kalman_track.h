@@ -24,6 +24,7 @@
 // covariance grows through the gap and the history shows it.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "driftlab/estimators/estimator.h"
@@ -46,6 +47,9 @@ struct KalmanTrack {
   long zupt_updates = 0, zupt_rejected = 0;  ///< zero-velocity updates while stationary
   long vertical_drift_updates = 0;           ///< static drift along the vertical, one per segment
   long withheld_epochs = 0;  ///< closed loop: epochs ending with a correction not yet fed back
+  /// feedback: auto, when the run feeding back every correction diverged: what was done then
+  /// (this track is the re-run with feedback: determined if that one did not diverge).
+  std::string feedback_note;
   /// Final accelerometer bias estimate [bx, by, 0] (m/s^2; NaN without accel_bias_states).
   Vec3 accel_bias_b = Vec3::Constant(kNaN);
   ErrVec x_final;  ///< final error state (open loop: the estimate; closed loop: pre-reset)
@@ -54,7 +58,14 @@ struct KalmanTrack {
 };
 
 KalmanTrack RunKalmanOpenLoop(const Flight& flight, const KalmanOptions& options, bool smooth);
+/// The closed loop. With feedback: auto a run that diverges (KalmanDivergence) is followed by
+/// one with feedback: determined, which is returned if it does not diverge (feedback_note says
+/// so either way).
 KalmanTrack RunKalmanClosedLoop(const Flight& flight, const KalmanOptions& options, bool smooth);
+
+/// Why the run diverged, or "" when it did not: its final drift (smoothed when `smooth`) beyond
+/// 5 prior sigmas, or most of the GNSS epochs gated. What such a run ends with is no estimate.
+std::string KalmanDivergence(const KalmanTrack& track, const KalmanOptions& options, bool smooth);
 
 /// Per axis, the time (s from the first sample) after which |drift(t) - final| <= band for
 /// every later sample of the history; 0 if always inside, NaN for an axis without values.
