@@ -110,6 +110,15 @@ TEST(CompareCli, RealFlightsCompleteWithEveryFileAndFiniteNumbers) {
     if (std::string(c).find("thor") != std::string::npos) {
       EXPECT_TRUE(rows.contains("onboard"));
     }
+    // A method with no held-out score (it gave no estimate) is "not scored" in the table, not
+    // "not significantly worse than the best".
+    for (const auto& [name, h] : rows.items()) {
+      if (!h["rms_h_mps"].is_null()) continue;
+      const size_t at = r.output.find("\n  " + name + " ");
+      ASSERT_NE(at, std::string::npos) << name << "\n" << r.output;
+      const std::string line = r.output.substr(at + 1, r.output.find('\n', at + 1) - at - 1);
+      EXPECT_NE(line.find("not scored (no estimate)"), std::string::npos) << line;
+    }
     EXPECT_TRUE(fs::exists(tmp / "out/heldout.csv"));
     EXPECT_TRUE(fs::exists(tmp / "out/heldout.png"));
     EXPECT_LT(rows["kalman"]["rms_h_mps"].get<double>(), rows["raw"]["rms_h_mps"].get<double>());
