@@ -217,8 +217,8 @@ class ClosedLoopFilter : public InsObserver {
   const bool smooth_;
   KalmanTrack* out_;
   const int n_;
-  const double heading_limit2_,
-      drift_limit2_;  ///< feedback limits, squared sigmas (rad^2, rad^2/s^2)
+  const double heading_limit2_;  ///< feedback: determined, the heading's limit squared (rad^2)
+  const double drift_limit2_;    ///< and each drift's (rad^2/s^2)
   ErrorModelPropagator prop_;
   GateLockout gate_;
   ErrMat P0_;  ///< the prior, added back after a gate lock-out
