@@ -46,7 +46,7 @@ void AddRefineCommand(CLI::App& app) {
     solvers::SmootherRun run = solvers::RunSmoother(flight, setup.smoother);
     // The product is the log with the correction removed: a smoother that gave no estimate (it
     // failed, diverged or did not settle) has no correction to remove, only where it stopped.
-    if (!run.estimate.drift_b.array().isFinite().any()) {
+    if (!HasEstimate(run.estimate)) {
       std::fprintf(stderr, "%s\n", run.estimate.summary.c_str());
       for (const std::string& n : run.estimate.diagnostics.notes)
         std::fprintf(stderr, "  %s\n", n.c_str());

@@ -26,7 +26,6 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   KalmanTrack tr =
       closed ? RunKalmanClosedLoop(flight, o, smooth_) : RunKalmanOpenLoop(flight, o, smooth_);
   std::string diverged = KalmanDivergence(tr, o, smooth_);
-  const std::string& restart_note = tr.feedback_note;
 
   DriftEstimate e;
   e.method = name();
@@ -111,9 +110,9 @@ DriftEstimate KalmanEstimator::Run(const Flight& flight) {
   dg.figures.push_back({"vertical_drift_updates", static_cast<double>(tr.vertical_drift_updates)});
   if (closed) {
     dg.figures.push_back({"withheld_epochs", static_cast<double>(tr.withheld_epochs)});
-    dg.figures.push_back({"feedback_restarted", restart_note.empty() ? 0.0 : 1.0});
+    dg.figures.push_back({"feedback_restarted", tr.feedback_note.empty() ? 0.0 : 1.0});
   }
-  if (!restart_note.empty()) dg.notes.push_back(restart_note);
+  if (!tr.feedback_note.empty()) dg.notes.push_back(tr.feedback_note);
   if (tr.zupt_updates + tr.zupt_rejected > 0)
     dg.notes.push_back(
         Format("stationary: %ld zero-velocity updates (%ld rejected by the gate) and "

@@ -108,7 +108,7 @@ ComparisonResult RunComparison(const Flight& flight,
                std::to_string(ho.folds));
         const DriftEstimate e = estimators[i]->Run(training);
         const std::string bad = NumericalFailure(e);
-        if (!bad.empty() || !e.drift_b.array().isFinite().any()) {
+        if (!bad.empty() || !HasEstimate(e)) {
           failure[i][f] = bad.empty() ? "no estimate" : bad;
           for (const std::string& n : e.diagnostics.notes)
             if (n.find("no estimate") != std::string::npos) failure[i][f] = n;

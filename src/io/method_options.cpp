@@ -34,9 +34,6 @@ void LoadKalmanOptions(YamlMap& m, KalmanOptions* o) {
   m.Get("accel_bias_rw_mps2_per_sqrt_h", &o->accel_bias_rw_mps2_per_sqrt_h,
         Range::NonNegative(10.0));
   m.Get("gnss_sigma_v_mps", &o->gnss_sigma_v_mps, Range::NonNegative(100.0));
-  s = o->feedback == KalmanFeedback::kAll          ? "all"
-      : o->feedback == KalmanFeedback::kDetermined ? "determined"
-                                                   : "auto";
   if (m.GetEnum("feedback", {"auto", "all", "determined"}, &s))
     o->feedback = s == "all"          ? KalmanFeedback::kAll
                   : s == "determined" ? KalmanFeedback::kDetermined
@@ -155,6 +152,11 @@ const char* ModelName(ErrorModelKind k) { return k == ErrorModelKind::kPaper ? "
 const char* ProjectionName(DriftProjection p) {
   return p == DriftProjection::kHeadingOnly ? "heading_only" : "full";
 }
+const char* FeedbackName(KalmanFeedback f) {
+  return f == KalmanFeedback::kAll          ? "all"
+         : f == KalmanFeedback::kDetermined ? "determined"
+                                            : "auto";
+}
 
 }  // namespace
 
@@ -179,9 +181,7 @@ YAML::Node KalmanOptionsYaml(const KalmanOptions& o) {
   n["drift_rw_deg_per_h_per_sqrt_h"] = o.drift_rw_deg_per_h_per_sqrt_h;
   n["accel_bias_rw_mps2_per_sqrt_h"] = o.accel_bias_rw_mps2_per_sqrt_h;
   n["gnss_sigma_v_mps"] = o.gnss_sigma_v_mps;
-  n["feedback"] = o.feedback == KalmanFeedback::kAll          ? "all"
-                  : o.feedback == KalmanFeedback::kDetermined ? "determined"
-                                                              : "auto";
+  n["feedback"] = FeedbackName(o.feedback);
   n["feedback_heading_sigma_deg"] = o.feedback_heading_sigma_deg;
   n["feedback_drift_sigma_deg_per_h"] = o.feedback_drift_sigma_deg_per_h;
   return n;

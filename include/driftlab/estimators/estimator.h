@@ -57,6 +57,10 @@ struct DriftEstimate {
   std::string summary;  ///< a few lines a person can read
 };
 
+/// Whether the method gave an estimate at all: some axis has a finite drift (a failed, diverged
+/// or unsettled run reports NaN on every axis).
+inline bool HasEstimate(const DriftEstimate& e) { return e.drift_b.array().isFinite().any(); }
+
 /// Why a final estimate is not a number that may be reported, or "" when it is one: on each
 /// axis the drift and its sigma are both finite (sigma >= 0) or both NaN (the axis is not
 /// estimated). A method that estimates every axis (the Kalman filter) also checks that it did:
