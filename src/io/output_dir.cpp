@@ -66,6 +66,19 @@ bool IsEmptyDir(const fs::path& p) {
   return fs::is_empty(p, ec) && !ec;
 }
 
+/// Empty, or holding nothing but the marker file whatever its content: a run killed between
+/// creating its temporary folder and finishing the marker leaves this.
+bool IsEmptyOrOnlyMarker(const fs::path& p) {
+  std::error_code ec;
+  int entries = 0;
+  for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec)) {
+    if (++entries > 1 || it->path().filename() != kResultMarker ||
+        !fs::is_regular_file(fs::symlink_status(it->path(), ec)))
+      return false;
+  }
+  return !ec;
+}
+
 /// Is `inner` equal to or below `outer` (both absolute and lexically normal)?
 bool IsInside(const fs::path& inner, const fs::path& outer) {
   auto i = inner.begin();
@@ -274,7 +287,7 @@ int RemoveStaleTempFolders(const std::string& final_path_in) {
     if (pid <= 0 || pid == ::getpid()) continue;
     if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still alive
     if (!fs::is_directory(fs::symlink_status(p, ec))) continue;
-    if (MarkerKind(p).empty() && !IsEmptyDir(p)) continue;  // not ours: leave it
+    if (MarkerKind(p).empty() && !IsEmptyOrOnlyMarker(p)) continue;  // not ours: leave it
     if (is_old && !fs::exists(fs::symlink_status(abs, ec))) {
       fs::rename(p, abs, ec);  // the new result never arrived: put the previous one back
     } else {

@@ -166,12 +166,20 @@ TEST(DataSafetyCli, StaleTemporaryFoldersOfDeadProcessesAreRemoved) {
   fs::create_directories(root / ("out.tmp-" + suffix));
   std::ofstream(root / ("out.tmp-" + suffix) / ".driftlab-result") << "driftlab result: ins\n";
   std::ofstream(root / ("out.tmp-" + suffix) / "nav.csv") << "half-written\n";
+  // Killed while writing its marker: nothing in the folder but an unfinished marker file.
+  const pid_t dead2 = fork();
+  if (dead2 == 0) _exit(0);
+  waitpid(dead2, nullptr, 0);
+  const std::string suffix2 = HostName() + "-" + std::to_string(dead2);
+  fs::create_directories(root / ("out.tmp-" + suffix2));
+  std::ofstream(root / ("out.tmp-" + suffix2) / ".driftlab-result") << "drift";
   // Same pattern, but not ours (no marker, not empty): a user's folder is never removed.
   fs::create_directories(root / ("out.tmp-" + suffix + "0"));
   std::ofstream(root / ("out.tmp-" + suffix + "0") / "mine.txt") << "keep\n";
   const auto r = test::RunCli("ins " + f.yaml + " --out " + (f.dir / "out"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_FALSE(fs::exists(root / ("out.tmp-" + suffix)));
+  EXPECT_FALSE(fs::exists(root / ("out.tmp-" + suffix2)));
   EXPECT_TRUE(fs::exists(root / ("out.tmp-" + suffix + "0") / "mine.txt"));
 }
 
