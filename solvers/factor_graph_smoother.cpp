@@ -283,17 +283,16 @@ class Graph {
     std::vector<ceres::ResidualBlockId> ids;
     problem_->GetResidualBlocks(&ids);
     std::vector<double*> blocks;
-    constexpr int kMaxRows = 9;
-    using RowJ = Eigen::Matrix<double, kMaxRows, Eigen::Dynamic, Eigen::RowMajor, kMaxRows, 5>;
+    // Up to 9 rows (the IMU factor), 2 per epoch for the GNSS epochs of a node interval.
+    using RowJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     std::vector<RowJ> jac(8);
-    Eigen::Matrix<double, kMaxRows, 2 * kNodeTangent + 5> v;
-    double residuals[kMaxRows];
+    Eigen::MatrixXd v;
+    std::vector<double> residuals;
     for (const ceres::ResidualBlockId id : ids) {
       blocks.clear();
       problem_->GetParameterBlocksForResidualBlock(id, &blocks);
       const int rows = problem_->GetCostFunctionForResidualBlock(id)->num_residuals();
-      if (rows > kMaxRows || blocks.size() > jac.size())
-        throw std::logic_error("smoother: unexpected residual block");
+      if (blocks.size() > jac.size()) throw std::logic_error("smoother: unexpected residual block");
       // Node of each block (or -1: the bias) and its column in the node's tangent.
       int a = -1;
       for (double* p : blocks)
@@ -306,8 +305,9 @@ class Graph {
         jac[b].resize(rows, blocks[b] == b_ ? kc : 3);
         jp[b] = jac[b].data();
       }
-      problem_->EvaluateResidualBlock(id, true, nullptr, residuals, jp);
-      v.setZero();
+      residuals.resize(static_cast<size_t>(rows));
+      problem_->EvaluateResidualBlock(id, true, nullptr, residuals.data(), jp);
+      v.setZero(rows, 2 * kNodeTangent + 5);
       for (size_t b = 0; b < blocks.size(); ++b) {
         double* p = blocks[b];
         if (p == b_) {
@@ -370,13 +370,20 @@ class Graph {
   /// velocity factor, in the order of flight.gnss.
   std::vector<std::pair<size_t, Eigen::Vector2d>> VelocityResiduals() const {
     std::vector<std::pair<size_t, Eigen::Vector2d>> out;
-    out.reserve(gnss_factors_.size());
+    out.reserve(gnss_ids_.size());
     for (const GnssFactorRef& g : gnss_factors_) {
       const double* params[3] = {&q_[4 * g.node], &v_[3 * g.node], b_};  // (q, v) at a node
-      Eigen::Vector2d r;
-      g.cost->Evaluate(params, r.data(), nullptr);
       // r = R^-1/2 (v - z): back to m/s with R^1/2 = sigma I.
-      out.emplace_back(g.gnss, r * flight_.gnss[g.gnss].sigma_v_mps);
+      if (g.single) {
+        Eigen::Vector2d r;
+        g.single->Evaluate(params, r.data(), nullptr);
+        out.emplace_back(gnss_ids_[g.first], r * flight_.gnss[gnss_ids_[g.first]].sigma_v_mps);
+        continue;
+      }
+      for (size_t e = 0; e < g.interval->num_epochs(); ++e)
+        out.emplace_back(gnss_ids_[g.first + e],
+                         g.interval->EpochResidual(e, params) *
+                             flight_.gnss[gnss_ids_[g.first + e]].sigma_v_mps);
     }
     std::sort(out.begin(), out.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -384,9 +391,13 @@ class Graph {
   }
 
  private:
+  /// A GNSS velocity residual block: one epoch (single) or the epochs of a node interval;
+  /// gnss_ids_[first...] are the flight's GNSS indices of its epochs.
   struct GnssFactorRef {
-    size_t node, gnss;
-    const ceres::CostFunction* cost;
+    size_t node;
+    const AnalyticGnssVelocityFactor* single;
+    const GnssVelocityIntervalFactor* interval;
+    size_t first;
   };
 
   /// The node of a node parameter block, and its first column in the node's tangent.
@@ -453,49 +464,74 @@ class Graph {
       problem_->AddResidualBlock(BiasPriorFactor::Create(Vec6::Zero(), sigma_b), nullptr, b_);
 
     const Vec3& lever = flight_.model.lever_arm_b_m;
-    auto add_velocity = [&](size_t node, size_t g, const NavInterval& m,
-                            std::shared_ptr<const IntervalFrame> frame) {
+    size_t oi = 0;  // the next of offsets_
+    // One GNSS velocity epoch on its own (at a node, or at the time of one): a residual block
+    // under the problem's robust loss.
+    auto add_single = [&](size_t node, size_t g, const NavInterval& m) {
       const GnssSample& s = flight_.gnss[g];
-      if (!frame) frame = AnalyticGnssVelocityFactor::FrameOf(m);
-      auto* f = new AnalyticGnssVelocityFactor(m, std::move(frame), lever, s.v_n.head<2>(),
-                                               s.sigma_v_mps, o.accel_bias_states);
+      auto* f = new AnalyticGnssVelocityFactor(m, lever, s.v_n.head<2>(), s.sigma_v_mps,
+                                               o.accel_bias_states);
       if (f->has_bias_block()) {
         problem_->AddResidualBlock(f, loss_.get(), &q_[4 * node], &v_[3 * node], b_);
       } else {
         problem_->AddResidualBlock(f, loss_.get(), &q_[4 * node], &v_[3 * node]);
       }
-      gnss_factors_.push_back({node, g, f});
+      gnss_factors_.push_back({node, f, nullptr, gnss_ids_.size()});
+      gnss_ids_.push_back(g);
+    };
+    // The epochs inside one node interval, through the running preintegration from the node at
+    // their time, as one residual block with the robust loss on each epoch.
+    auto add_interval = [&](size_t node, const NavInterval& frame, TimeNs t_a, size_t* k,
+                            NavInterval* m) {
+      std::unique_ptr<GnssVelocityIntervalFactor> f;
+      std::vector<size_t> ids;  // the flight's GNSS index of each of f's epochs
+      for (; oi < offsets_.size() && offsets_[oi].node == node; ++oi) {
+        const size_t g = offsets_[oi].gnss;
+        const GnssSample& s = flight_.gnss[g];
+        integ.Integrate(t_a, s.t_ns, k, m);
+        t_a = s.t_ns;
+        if (!(m->pre.dt_s() > 0.0)) {  // an epoch at the node's own time
+          add_single(node, g, *m);
+          continue;
+        }
+        if (!f) {
+          size_t epochs = 0;
+          while (oi + epochs < offsets_.size() && offsets_[oi + epochs].node == node) ++epochs;
+          f = std::make_unique<GnssVelocityIntervalFactor>(frame, loss_.get(), epochs);
+        }
+        f->Add(*m, lever, s.v_n.head<2>(), s.sigma_v_mps, o.accel_bias_states);
+        ids.push_back(g);
+      }
+      if (!f) return t_a;
+      gnss_factors_.push_back({node, nullptr, f.get(), gnss_ids_.size()});
+      gnss_ids_.insert(gnss_ids_.end(), ids.begin(), ids.end());
+      problem_->AddResidualBlock(f.release(), nullptr, &q_[4 * node], &v_[3 * node], b_);
+      return t_a;
     };
 
     // IMU factors between consecutive nodes; the GNSS epochs between two nodes are velocity
     // factors on the first through the running preintegration at their time (one pass, O(N)).
-    size_t k = 0, oi = 0;
+    size_t k = 0;
     longest_s_ = 0.0;
     for (size_t i = 0; i + 1 < n; ++i) {
       NavInterval m;
       m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
       SetNavFrameRates(states[i], states[i + 1], &m);
-      const std::shared_ptr<const IntervalFrame> frame = AnalyticGnssVelocityFactor::FrameOf(m);
-      TimeNs t_a = nodes_[i].t_ns;
-      for (; oi < offsets_.size() && offsets_[oi].node == i; ++oi) {
-        const TimeNs t_m = flight_.gnss[offsets_[oi].gnss].t_ns;
-        integ.Integrate(t_a, t_m, &k, &m);
-        add_velocity(i, offsets_[oi].gnss, m, frame);
-        t_a = t_m;
-      }
+      const NavInterval frame = m;
+      const TimeNs t_a = add_interval(i, frame, nodes_[i].t_ns, &k, &m);
       integ.Integrate(t_a, nodes_[i + 1].t_ns, &k, &m);
       longest_s_ = std::max(longest_s_, m.pre.dt_s());
       problem_->AddResidualBlock(AnalyticImuFactor::Create(m, o.accel_bias_states), nullptr,
                                  &q_[4 * i], &v_[3 * i], &p_[3 * i], &q_[4 * (i + 1)],
                                  &v_[3 * (i + 1)], &p_[3 * (i + 1)], b_);
     }
-    // GNSS epochs after the last node.
-    for (; oi < offsets_.size(); ++oi) {
+    // GNSS epochs after the last node: the same, with the frame at the last node.
+    {
       NavInterval m;
       m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
       SetNavFrameRates(states[n - 1], states[n - 1], &m);
-      integ.Integrate(nodes_[n - 1].t_ns, flight_.gnss[offsets_[oi].gnss].t_ns, &k, &m);
-      add_velocity(n - 1, offsets_[oi].gnss, m, nullptr);
+      const NavInterval frame = m;
+      add_interval(n - 1, frame, nodes_[n - 1].t_ns, &k, &m);
     }
 
     // GNSS velocity and height (or position) at the GNSS nodes.
@@ -506,7 +542,7 @@ class Graph {
       m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
       SetNavFrameRates(states[i], states[i], &m);
       m.w_ib_b_end = integ.RateAt(nodes_[i].t_ns);
-      add_velocity(i, g, m, nullptr);
+      add_single(i, g, m);
       const GnssSample& s = flight_.gnss[g];
       if (o.use_gnss_position) {
         problem_->AddResidualBlock(
@@ -533,6 +569,7 @@ class Graph {
   std::unique_ptr<ceres::Manifold> quat_manifold_, bias_manifold_;
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<GnssFactorRef> gnss_factors_;
+  std::vector<size_t> gnss_ids_;
 };
 
 /// Drift information (3 x 3) from the information of [node_0; bias]: node 0 and the

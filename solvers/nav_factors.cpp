@@ -224,73 +224,58 @@ bool AnalyticImuFactor::Evaluate(double const* const* parameters, double* residu
   return true;
 }
 
-std::shared_ptr<const IntervalFrame> AnalyticGnssVelocityFactor::FrameOf(const NavInterval& m) {
-  return std::make_shared<const IntervalFrame>(
-      IntervalFrame{m.w_in_n, m.w_cor_n, m.g_n, m.pre.drift0_b()});
+IntervalFrame IntervalFrame::Of(const NavInterval& m) {
+  return IntervalFrame{m.w_in_n, m.w_cor_n, m.g_n, m.pre.drift0_b(), m.pre.bias0_b()};
 }
 
-AnalyticGnssVelocityFactor::AnalyticGnssVelocityFactor(const NavInterval& partial,
-                                                       const Vec3& lever_arm_b_m,
-                                                       const Eigen::Vector2d& v_en_mps,
-                                                       double sigma_v_mps, bool accel_bias_states)
-    : AnalyticGnssVelocityFactor(partial, FrameOf(partial), lever_arm_b_m, v_en_mps, sigma_v_mps,
-                                 accel_bias_states) {}
-
-AnalyticGnssVelocityFactor::AnalyticGnssVelocityFactor(const NavInterval& partial,
-                                                       std::shared_ptr<const IntervalFrame> frame,
-                                                       const Vec3& lever_arm_b_m,
-                                                       const Eigen::Vector2d& v_en_mps,
-                                                       double sigma_v_mps, bool accel_bias_states)
-    : frame_(std::move(frame)), z_(v_en_mps), w_(Weight(sigma_v_mps)) {
+GnssVelocityEpoch::GnssVelocityEpoch(const NavInterval& partial, const Vec3& lever_arm_b_m,
+                                     const Eigen::Vector2d& v_en_mps, double sigma_v_mps,
+                                     bool accel_bias_states)
+    : z_(v_en_mps), w_(Weight(sigma_v_mps)) {
   if (!(sigma_v_mps > 0.0)) throw std::invalid_argument("GnssVelocityFactor: sigma_v not positive");
-  set_num_residuals(2);
-  mutable_parameter_block_sizes()->push_back(4);
-  mutable_parameter_block_sizes()->push_back(3);
-  const bool lever = !lever_arm_b_m.isZero();
-  if (lever) lever_ = std::make_unique<const LeverArm>(LeverArm{lever_arm_b_m, partial.w_ib_b_end});
   const ImuPreintegration& p = partial.pre;
-  if (p.dt_s() > 0.0) {
-    auto m = std::make_unique<VelocityInterval>();
-    m->dt_s = p.dt_s();
-    m->dV = p.dV();
-    m->dV1 = p.dV1();
-    m->dP = p.dP();
-    m->dP1 = p.dP1();
-    m->dV_ddrift = p.dV_ddrift();
-    interval_ = std::move(m);
-    if (accel_bias_states)
-      accel_ = std::make_unique<const VelocityIntervalAccel>(
-          VelocityIntervalAccel{p.dV_dbias(), p.bias0_b()});
-    if (lever)
-      lever_interval_ = std::make_unique<const VelocityIntervalLever>(
-          VelocityIntervalLever{Quat(p.dR()), p.dR_ddrift()});
-    mutable_parameter_block_sizes()->push_back(kBiasBlock);
+  const bool lever = !lever_arm_b_m.isZero();
+  has_interval_ = p.dt_s() > 0.0;
+  if (has_interval_) {
+    interval_.dt_s = p.dt_s();
+    interval_.dV = p.dV();
+    interval_.dV1 = p.dV1();
+    interval_.dP = p.dP();
+    interval_.dP1 = p.dP1();
+    interval_.dV_ddrift = p.dV_ddrift();
+    has_accel_ = accel_bias_states;
+    if (has_accel_) dV_dbias_ = p.dV_dbias();
   }
+  if (lever)
+    lever_ = std::make_unique<const VelocityIntervalLever>(VelocityIntervalLever{
+        has_interval_ ? Quat(p.dR()) : Quat::Identity(),
+        has_interval_ ? p.dR_ddrift() : Mat3::Zero(), lever_arm_b_m, partial.w_ib_b_end});
 }
 
-bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, double* residuals,
-                                          double** jacobians) const {
-  const Eigen::Map<const Quat> q_i(parameters[0]);
-  const Eigen::Map<const Vec3> v_i(parameters[1]);
-  const IntervalFrame& f = *frame_;
+void GnssVelocityEpoch::Evaluate(const IntervalFrame& f, const double* q_i_p, const double* v_i_p,
+                                 const double* bias, double* residual, double* J_q, double* J_v,
+                                 double* J_b) const {
+  const Eigen::Map<const Quat> q_i(q_i_p);
+  const Eigen::Map<const Vec3> v_i(v_i_p);
   const Vec3& w_in_n = f.w_in_n;
   const Mat3 I = Mat3::Identity(), Wi = Skew(w_in_n);
   const Mat3 C = Quat(q_i).toRotationMatrix();
+  const bool jac = J_q || J_v || J_b;
   Vec3 v_m = v_i;
   Mat3 C_m = C, C_f = I, dvm_dth = Mat3::Zero(), dvm_dv = I, drv_dd = Mat3::Zero();
   Mat36 dvm_db = Mat36::Zero();
-  if (interval_) {
-    const VelocityInterval& m = *interval_;
+  if (has_interval_) {
+    const VelocityInterval& m = interval_;
     const double dt = m.dt_s, K = dt * dt / 6.0;
-    const Eigen::Map<const Vec6> b(parameters[2]);
+    const Eigen::Map<const Vec6> b(bias);
     const Vec3 dd = b.head<3>() - f.drift0_b;
     Vec3 bV = m.dV + m.dV_ddrift * dd;
-    if (accel_) bV += accel_->dV_dbias * (b.tail<3>() - accel_->bias0_b);
+    if (has_accel_) bV += dV_dbias_ * (b.tail<3>() - f.bias0_b);
     C_f = FrameRotation(w_in_n, dt).toRotationMatrix();
     Mat3 Jr = Mat3::Identity();
-    if (lever_interval_) {
-      const Mat3 E = ExpSO3(lever_interval_->dR_ddrift * dd, &Jr);
-      C_m = C_f * C * lever_interval_->q_dR.toRotationMatrix() * E;
+    if (lever_) {
+      const Mat3 E = ExpSO3(lever_->dR_ddrift * dd, &Jr);
+      C_m = C_f * C * lever_->q_dR.toRotationMatrix() * E;
     }
     const Vec3 aV = C * bV;
     const Vec3 aV1 = C * m.dV1, aP = C * m.dP, aP1 = C * m.dP1;
@@ -298,16 +283,16 @@ bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, doubl
     const Vec3 dp_n = v_i * dt + g * (0.5 * dt * dt) - w_cor.cross(3.0 * v_i + g * dt + aV) * K +
                       aP - w_in_n.cross(aP1);
     v_m = v_i + g * dt + aV - w_in_n.cross(aV1) - w_cor.cross(dp_n);
-    if (jacobians) {
+    if (jac) {
       const Mat3 Wc = Skew(w_cor);
       const Mat3 dpn_dth = K * Wc * Skew(aV) - Skew(aP) + Wi * Skew(aP1);
       dvm_dth = -Skew(aV) + Wi * Skew(aV1) - Wc * dpn_dth;
       dvm_dv = I - Wc * (dt * I - 3.0 * K * Wc);
       Mat36 daV_db = Mat36::Zero();
       daV_db.leftCols<3>() = C * m.dV_ddrift;
-      if (accel_) daV_db.rightCols<3>() = C * accel_->dV_dbias;
+      if (has_accel_) daV_db.rightCols<3>() = C * dV_dbias_;
       dvm_db = (I + K * Wc * Wc) * daV_db;
-      if (lever_interval_) drv_dd = Jr * lever_interval_->dR_ddrift;
+      if (lever_) drv_dd = Jr * lever_->dR_ddrift;
     }
   }
   // The antenna: v_m + C_m (w_ib_b x l) - w_in x (C_m l).
@@ -318,18 +303,104 @@ bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, doubl
     Cl = C_m * lever_->lever_b;
     v_ant += Cy - w_in_n.cross(Cl);
   }
-  StoreRowMajor(w_ * (v_ant.head<2>() - z_), residuals);
-  if (jacobians == nullptr) return true;
-  if (jacobians[0]) {
+  StoreRowMajor(w_ * (v_ant.head<2>() - z_), residual);
+  if (J_q) {
     Mat3 J = dvm_dth;
     if (lever_) J += (-Skew(Cy) + Wi * Skew(Cl)) * C_f;
-    StoreQuatJacobian<2>(Eigen::Matrix<double, 2, 3>(w_ * J.topRows<2>()), Quat(q_i), jacobians[0]);
+    StoreQuatJacobian<2>(Eigen::Matrix<double, 2, 3>(w_ * J.topRows<2>()), Quat(q_i), J_q);
   }
-  if (jacobians[1]) StoreRowMajor(w_ * dvm_dv.topRows<2>(), jacobians[1]);
-  if (interval_ && jacobians[2]) {
+  if (J_v) StoreRowMajor(w_ * dvm_dv.topRows<2>(), J_v);
+  if (has_interval_ && J_b) {
     Mat36 J = dvm_db;
     if (lever_) J.leftCols<3>() += (-C_m * Skew(y_b) + Wi * C_m * Skew(lever_->lever_b)) * drv_dd;
-    StoreRowMajor(w_ * J.topRows<2>(), jacobians[2]);
+    StoreRowMajor(w_ * J.topRows<2>(), J_b);
+  }
+}
+
+AnalyticGnssVelocityFactor::AnalyticGnssVelocityFactor(const NavInterval& partial,
+                                                       const Vec3& lever_arm_b_m,
+                                                       const Eigen::Vector2d& v_en_mps,
+                                                       double sigma_v_mps, bool accel_bias_states)
+    : frame_(IntervalFrame::Of(partial)),
+      epoch_(partial, lever_arm_b_m, v_en_mps, sigma_v_mps, accel_bias_states) {
+  set_num_residuals(2);
+  mutable_parameter_block_sizes()->push_back(4);
+  mutable_parameter_block_sizes()->push_back(3);
+  if (epoch_.has_bias_block()) mutable_parameter_block_sizes()->push_back(kBiasBlock);
+}
+
+bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, double* residuals,
+                                          double** jacobians) const {
+  const bool bias = epoch_.has_bias_block();
+  epoch_.Evaluate(frame_, parameters[0], parameters[1], bias ? parameters[2] : nullptr, residuals,
+                  jacobians ? jacobians[0] : nullptr, jacobians ? jacobians[1] : nullptr,
+                  jacobians && bias ? jacobians[2] : nullptr);
+  return true;
+}
+
+GnssVelocityIntervalFactor::GnssVelocityIntervalFactor(const NavInterval& interval,
+                                                       const ceres::LossFunction* loss,
+                                                       size_t epochs)
+    : frame_(IntervalFrame::Of(interval)), loss_(loss) {
+  epochs_.reserve(epochs);
+  mutable_parameter_block_sizes()->push_back(4);
+  mutable_parameter_block_sizes()->push_back(3);
+  mutable_parameter_block_sizes()->push_back(kBiasBlock);
+}
+
+void GnssVelocityIntervalFactor::Add(const NavInterval& partial, const Vec3& lever_arm_b_m,
+                                     const Eigen::Vector2d& v_en_mps, double sigma_v_mps,
+                                     bool accel_bias_states) {
+  if (!(partial.pre.dt_s() > 0.0))
+    throw std::invalid_argument("GnssVelocityIntervalFactor: an epoch at the node");
+  epochs_.emplace_back(partial, lever_arm_b_m, v_en_mps, sigma_v_mps, accel_bias_states);
+  set_num_residuals(static_cast<int>(2 * epochs_.size()));
+}
+
+Eigen::Vector2d GnssVelocityIntervalFactor::EpochResidual(size_t e,
+                                                          double const* const* parameters) const {
+  Eigen::Vector2d r;
+  epochs_[e].Evaluate(frame_, parameters[0], parameters[1], parameters[2], r.data(), nullptr,
+                      nullptr, nullptr);
+  return r;
+}
+
+bool GnssVelocityIntervalFactor::Evaluate(double const* const* parameters, double* residuals,
+                                          double** jacobians) const {
+  constexpr int kSizes[3] = {4, 3, kBiasBlock};
+  double* J[3] = {nullptr, nullptr, nullptr};
+  Eigen::Matrix<double, 2, 4, Eigen::RowMajor> Jq;
+  Eigen::Matrix<double, 2, 3, Eigen::RowMajor> Jv;
+  Eigen::Matrix<double, 2, kBiasBlock, Eigen::RowMajor> Jb;
+  double* local[3] = {Jq.data(), Jv.data(), Jb.data()};
+  for (int b = 0; b < 3; ++b)
+    if (jacobians && jacobians[b]) J[b] = local[b];
+  for (size_t e = 0; e < epochs_.size(); ++e) {
+    Eigen::Vector2d r;
+    epochs_[e].Evaluate(frame_, parameters[0], parameters[1], parameters[2], r.data(), J[0], J[1],
+                        J[2]);
+    // The epoch's robust reweighting r <- f r, J <- f (I + c r r^T) J.
+    double f = 1.0, c = 0.0;
+    if (loss_) {
+      const double s = r.squaredNorm();
+      double rho[3];
+      loss_->Evaluate(s, rho);
+      if (s > 0.0 && rho[0] > 0.0) {
+        f = std::sqrt(rho[0] / s);
+        c = rho[1] / rho[0] - 1.0 / s;
+      } else {
+        f = std::sqrt(rho[1]);
+      }
+    }
+    const Eigen::Matrix2d T = f * (Eigen::Matrix2d::Identity() + c * r * r.transpose());
+    Eigen::Map<Eigen::Vector2d>(residuals + 2 * e) = f * r;
+    for (int b = 0; b < 3; ++b) {
+      if (!J[b]) continue;
+      const int n = kSizes[b];
+      using RowMat = Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::RowMajor, 2, kBiasBlock>;
+      const Eigen::Map<const RowMat> Je(local[b], 2, n);
+      Eigen::Map<RowMat>(jacobians[b] + 2 * e * n, 2, n) = T * Je;
+    }
   }
   return true;
 }

@@ -365,8 +365,14 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
   if (f.imu.size() < 2)
     throw InputError(yaml_path, "no IMU samples between initial.t_s and end_t_s");
 
+  const auto in_span = [&](const GnssSample& g) {
+    return g.t_ns > t0 && g.t_ns <= f.imu.back().t_ns;
+  };
+  // Exactly as many as kept: the flight holds them to the end of the run (a doubling vector's
+  // slack would be 13 MB at 10 hours of 10-Hz GNSS).
+  f.gnss.reserve(static_cast<size_t>(std::count_if(gnss_all.begin(), gnss_all.end(), in_span)));
   for (const GnssSample& g : gnss_all)
-    if (g.t_ns > t0 && g.t_ns <= f.imu.back().t_ns) f.gnss.push_back(g);
+    if (in_span(g)) f.gnss.push_back(g);
   if (f.gnss.empty()) {
     throw InputError(gnss_file, "GNSS has no overlap with the IMU time span [" +
                                     std::to_string(NsToSeconds(t0)) + ", " +

@@ -5,6 +5,7 @@
 // (the exact RTS cross-check); and the flights where the linear formulation struggles: a 3600
 // deg/h bias, MEMS-class drifts, 90 minutes straight and level with and without a heading prior.
 #include <ceres/gradient_checker.h>
+#include <ceres/loss_function.h>
 #include <ceres/manifold.h>
 #include <gtest/gtest.h>
 
@@ -342,6 +343,131 @@ TEST(FactorGraphFactors, SlimGnssVelocityFactorMatchesTheFullOne) {
         const double err = RowRelativeError(res.local_jacobians[b], res.local_numeric_jacobians[b]);
         std::printf("GNSS factor %zu-%zu, block %zu: analytic vs numeric %.2g\n", i, j, b, err);
         EXPECT_LT(err, 1e-6) << "block " << b;
+      }
+    }
+  }
+}
+
+TEST(FactorGraphFactors, IntervalVelocityFactorIsTheRobustSumOfItsEpochs) {
+  // Three GNSS epochs 0.3, 0.6 and 0.9 s after the node, the last one 1 m/s (20 sigma) off:
+  // the interval factor against three single-epoch factors under Ceres's own Huber loss.
+  const sim::SimOutput s = NoiseFree();
+  ceres::EigenQuaternionManifold qm;
+  const Vec3 lever(0.4, 1.2, -0.3);
+  const double sigma = 0.05, scale = 2.0;
+  const size_t i = 2000;
+  const NavInterval frame = Preintegrate(s, i, i + 10, s.drift_b);
+  const FactorPoint x = PointNear(s.truth[i], s.truth[i + 10], s.drift_b);
+  const std::vector<const double*> params = {x.q_i, x.v_i, x.b};
+  const std::vector<const ceres::Manifold*> man = {&qm, nullptr, nullptr};
+  const ceres::HuberLoss huber(scale);
+  double fd_error[3] = {0.0, 0.0, 0.0};
+  for (const bool robust : {false, true}) {
+    GnssVelocityIntervalFactor interval(frame, robust ? &huber : nullptr, 3);
+    double cost_singles = 0.0;
+    Eigen::VectorXd gradient_singles = Eigen::VectorXd::Zero(3 + 3 + kBiasBlock);
+    Eigen::VectorXd r_singles(6);
+    std::vector<Eigen::MatrixXd> J_singles(3);
+    for (int e = 0; e < 3; ++e) {
+      const size_t j = i + 3 * (e + 1);
+      NavInterval m = Preintegrate(s, i, j, s.drift_b);
+      m.w_in_n = frame.w_in_n;  // the interval's constants
+      m.w_cor_n = frame.w_cor_n;
+      m.g_n = frame.g_n;
+      m.w_ib_b_end = Vec3(0.05, -0.02, 0.3);
+      // z: the predicted antenna velocity at this point (a factor with z = 0 gives it) 0.7 sigma
+      // off, the last one 1 m/s (20 sigma) off.
+      Eigen::Vector2d z = Eigen::Vector2d::Zero();
+      {
+        const AnalyticGnssVelocityFactor at_zero(m, lever, z, sigma);
+        ASSERT_TRUE(at_zero.Evaluate(params.data(), z.data(), nullptr));
+        z *= sigma;
+      }
+      z += Eigen::Vector2d(0.02, -0.03);
+      if (e == 2) z.x() += 1.0;
+      interval.Add(m, lever, z, sigma, true);
+      const AnalyticGnssVelocityFactor single(m, lever, z, sigma);
+      Eigen::Vector2d r;
+      ASSERT_TRUE(single.Evaluate(params.data(), r.data(), nullptr));
+      const std::vector<Eigen::MatrixXd> J = TangentJacobians(single, params, man);
+      double rho[3] = {r.squaredNorm(), 1.0, 0.0};
+      if (robust) huber.Evaluate(r.squaredNorm(), rho);
+      cost_singles += 0.5 * rho[0];
+      Eigen::MatrixXd Jall(2, 3 + 3 + kBiasBlock);
+      Jall << J[0], J[1], J[2];
+      gradient_singles += rho[1] * Jall.transpose() * r;
+      r_singles.segment<2>(2 * e) = r;
+      for (int b = 0; b < 3; ++b) {
+        J_singles[b].conservativeResize(2 * (e + 1), J[b].cols());
+        J_singles[b].bottomRows(2) = J[b];
+      }
+    }
+    ASSERT_EQ(interval.num_residuals(), 6);
+    ASSERT_EQ(interval.num_epochs(), 3u);
+    Eigen::VectorXd r(6);
+    ASSERT_TRUE(interval.Evaluate(params.data(), r.data(), nullptr));
+    const std::vector<Eigen::MatrixXd> J = TangentJacobians(interval, params, man);
+    Eigen::MatrixXd Jall(6, 3 + 3 + kBiasBlock);
+    Jall << J[0], J[1], J[2];
+    const double cost = 0.5 * r.squaredNorm();
+    std::printf("interval factor (%s): cost %.6g, singles %.6g; the outlier's NIS %.1f\n",
+                robust ? "Huber" : "no loss", cost, cost_singles,
+                r_singles.segment<2>(4).squaredNorm());
+    ASSERT_GT(r_singles.segment<2>(4).norm(), 3.0 * scale);  // the outlier is beyond the scale
+    ASSERT_LT(r_singles.head<4>().norm(), scale);            // the others inside
+    EXPECT_NEAR(cost, cost_singles, 1e-12 * cost_singles);
+    EXPECT_LT((Jall.transpose() * r - gradient_singles).norm(), 1e-9 * gradient_singles.norm());
+    for (int e = 0; e < 3; ++e)
+      EXPECT_EQ(interval.EpochResidual(static_cast<size_t>(e), params.data()),
+                Eigen::Vector2d(r_singles.segment<2>(2 * e)));
+    if (!robust) {
+      EXPECT_LT((r - r_singles).norm(), 1e-12 * r.norm());
+      for (int b = 0; b < 3; ++b) EXPECT_LT(RowRelativeError(J[b], J_singles[b]), 1e-12);
+    } else {
+      // Inside the scale the epochs are untouched; the outlier is scaled down.
+      EXPECT_LT((r.head<4>() - r_singles.head<4>()).norm(), 1e-12 * r.norm());
+      EXPECT_LT(r.tail<2>().norm(), 0.5 * r_singles.tail<2>().norm());
+    }
+    // The Jacobian is the exact one of the reweighted residual: central differences in the
+    // tangent of each block.
+    for (int blk = 0; blk < 3; ++blk) {
+      const int n = blk == 0 ? 3 : (blk == 1 ? 3 : kBiasBlock);
+      Eigen::MatrixXd J_num(6, n);
+      for (int c = 0; c < n; ++c) {
+        Eigen::VectorXd r_side[2] = {Eigen::VectorXd(6), Eigen::VectorXd(6)};
+        for (int side = 0; side < 2; ++side) {
+          FactorPoint y = x;
+          const double sign = side == 0 ? 1.0 : -1.0;
+          double h = 0.0;
+          if (blk == 0) {
+            h = 1e-6;
+            double delta[3] = {0.0, 0.0, 0.0};
+            delta[c] = sign * h;
+            qm.Plus(x.q_i, delta, y.q_i);
+          } else {
+            double* v = blk == 1 ? y.v_i : y.b;
+            const double x0 = blk == 1 ? x.v_i[c] : x.b[c];
+            h = 1e-6 * std::max(1e-3, std::abs(x0));
+            v[c] = x0 + sign * h;
+          }
+          const std::vector<const double*> py = {y.q_i, y.v_i, y.b};
+          ASSERT_TRUE(interval.Evaluate(py.data(), r_side[side].data(), nullptr));
+          if (side == 1) J_num.col(c) = (r_side[0] - r_side[1]) / (2.0 * h);
+        }
+      }
+      const double err = RowRelativeError(J[blk], J_num);
+      std::printf("interval factor (%s), block %d: analytic vs numeric %.2g\n",
+                  robust ? "Huber" : "no loss", blk, err);
+      // These differences' own error (1e-5 on the bias block's small entries) is what the
+      // stacked single factors show without the loss (their Jacobians match Ceres's gradient
+      // checker to 1e-12 above); the loss must add nothing to it.
+      if (!robust) {
+        fd_error[blk] = err;
+        EXPECT_LT(err, 1e-4) << "block " << blk << "\n" << J[blk] << "\n\n" << J_num;
+      } else {
+        EXPECT_LT(err, 2.0 * fd_error[blk] + 1e-9) << "block " << blk << "\n"
+                                                   << J[blk] << "\n\n"
+                                                   << J_num;
       }
     }
   }

@@ -9,12 +9,14 @@
 #pragma once
 
 #include <ceres/autodiff_cost_function.h>
+#include <ceres/loss_function.h>
 #include <ceres/rotation.h>
 #include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <vector>
 
 #include "driftlab/solvers/imu_preintegration.h"
 
@@ -208,65 +210,108 @@ class AnalyticImuFactor final : public ceres::SizedCostFunction<9, 4, 3, 3, 4, 3
   const Eigen::Matrix<double, 9, 9> sqrt_info_;
 };
 
-/// What a GNSS velocity factor keeps of its partial interval (t_i, t_m] (176 bytes, against
-/// 1.6 kB for a NavInterval with its covariance; the frame rates, gravity and the linearisation
-/// drift are an IntervalFrame shared by the epochs of one node interval): the increments and the
-/// first-order drift Jacobian of dV; the accelerometer-bias Jacobian of dV only with
-/// accel_bias_states (otherwise the bias block holds the accelerometer part at the linearisation
-/// point), and the attitude increment and its drift Jacobian only with a lever arm (the attitude at
-/// t_m enters only there). The bias Jacobians of dV1, dP and dP1 enter the velocity only through
-/// the navigation-frame rates (|w| < 2e-4 rad/s at aircraft speeds): over a 1-s interval they move
-/// it by under 1e-9 m/s per 1e-5 rad/s of drift change, and are left out (test:
-/// FactorGraphFactors.SlimGnssVelocityFactorMatchesTheFullOne).
+/// What a GNSS velocity epoch keeps of its partial interval (t_i, t_m] (about 300 bytes inline,
+/// against 1.6 kB for a NavInterval with its covariance; the frame rates, gravity and the
+/// linearisation point are an IntervalFrame shared by the epochs of one node interval): the
+/// increments and the first-order drift Jacobian of dV; the accelerometer-bias Jacobian of dV
+/// only with accel_bias_states (otherwise the bias block holds the accelerometer part at the
+/// linearisation point), and the attitude increment and its drift Jacobian only with a lever arm
+/// (the attitude at t_m enters only there). The bias Jacobians of dV1, dP and dP1 enter the
+/// velocity only through the navigation-frame rates (|w| < 2e-4 rad/s at aircraft speeds): over a
+/// 1-s interval they move it by under 1e-9 m/s per 1e-5 rad/s of drift change, and are left out
+/// (test: FactorGraphFactors.SlimGnssVelocityFactorMatchesTheFullOne).
 struct VelocityInterval {
   double dt_s = 0.0;
   Vec3 dV = Vec3::Zero(), dV1 = Vec3::Zero(), dP = Vec3::Zero(), dP1 = Vec3::Zero();
   Mat3 dV_ddrift = Mat3::Zero();
 };
-/// The constants of one node interval, shared by the GNSS factors between its nodes.
+/// The constants of one node interval, shared by the GNSS epochs between its nodes.
 struct IntervalFrame {
-  Vec3 w_in_n, w_cor_n, g_n, drift0_b;
-};
-struct VelocityIntervalAccel {
-  Mat3 dV_dbias;
-  Vec3 bias0_b;
+  Vec3 w_in_n, w_cor_n, g_n, drift0_b, bias0_b;
+  static IntervalFrame Of(const NavInterval& m);
 };
 struct VelocityIntervalLever {
   Quat q_dR;
   Mat3 dR_ddrift;
+  Vec3 lever_b, w_ib_b_end;
 };
 
-/// GNSS velocity at its time of validity with analytic Jacobians: the residual of
-/// GnssVelocityFactor (up to the terms VelocityInterval leaves out). An epoch at its node
-/// (empty partial interval) is a factor on (q_i, v_i) only: its velocity does not depend on the
-/// bias; otherwise the parameter blocks are (q_i, v_i, bias). Without accel_bias_states the
-/// accelerometer part of the bias block must be held constant at the preintegration's bias0.
+/// One GNSS velocity epoch at its time of validity t_m, in the interval after node i (t_i <= t_m):
+/// the residual of GnssVelocityFactor (up to the terms VelocityInterval leaves out),
+///   r = ([v_m + C_m (w_nb_b x l)]_EN - v_gnss_EN) / sigma_v,
+/// with analytic Jacobians in q_i (ambient, 2 x 4), v_i (2 x 3) and, off the node, the bias
+/// block (2 x 6), row-major. An epoch at its node (empty partial interval) does not depend on the
+/// bias.
+class GnssVelocityEpoch {
+ public:
+  GnssVelocityEpoch(const NavInterval& partial, const Vec3& lever_arm_b_m,
+                    const Eigen::Vector2d& v_en_mps, double sigma_v_mps, bool accel_bias_states);
+  bool has_bias_block() const { return has_interval_; }
+  double sigma_v_mps() const { return 1.0 / w_; }
+  /// Any of the Jacobian pointers may be null.
+  void Evaluate(const IntervalFrame& f, const double* q_i, const double* v_i, const double* bias,
+                double* residual, double* J_q, double* J_v, double* J_b) const;
+
+ private:
+  bool has_interval_ = false, has_accel_ = false;
+  VelocityInterval interval_;
+  Mat3 dV_dbias_ = Mat3::Zero();
+  std::unique_ptr<const VelocityIntervalLever> lever_;  ///< null without a lever arm
+  Eigen::Vector2d z_;
+  double w_;
+};
+
+/// GNSS velocity at its time of validity with analytic Jacobians: one GnssVelocityEpoch as a
+/// Ceres cost function. At its node it is a factor on (q_i, v_i) only; otherwise the parameter
+/// blocks are (q_i, v_i, bias). Without accel_bias_states the accelerometer part of the bias
+/// block must be held constant at the preintegration's bias0.
 class AnalyticGnssVelocityFactor final : public ceres::CostFunction {
  public:
   AnalyticGnssVelocityFactor(const NavInterval& partial, const Vec3& lever_arm_b_m,
                              const Eigen::Vector2d& v_en_mps, double sigma_v_mps,
                              bool accel_bias_states = true);
-  /// With the interval's constants shared: `frame` must hold partial's w_in_n, w_cor_n, g_n and
-  /// drift0_b.
-  AnalyticGnssVelocityFactor(const NavInterval& partial, std::shared_ptr<const IntervalFrame> frame,
-                             const Vec3& lever_arm_b_m, const Eigen::Vector2d& v_en_mps,
-                             double sigma_v_mps, bool accel_bias_states);
-  static std::shared_ptr<const IntervalFrame> FrameOf(const NavInterval& m);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
-  bool has_bias_block() const { return interval_ != nullptr; }
+  bool has_bias_block() const { return epoch_.has_bias_block(); }
+  double sigma_v_mps() const { return epoch_.sigma_v_mps(); }
 
  private:
-  struct LeverArm {
-    Vec3 lever_b, w_ib_b_end;
-  };
-  std::unique_ptr<const VelocityInterval> interval_;             ///< null at the node
-  std::unique_ptr<const VelocityIntervalAccel> accel_;           ///< null without accel biases
-  std::unique_ptr<const VelocityIntervalLever> lever_interval_;  ///< null without a lever arm
-  std::unique_ptr<const LeverArm> lever_;                        ///< null without a lever arm
-  const std::shared_ptr<const IntervalFrame> frame_;
-  const Eigen::Vector2d z_;
-  const double w_;
+  const IntervalFrame frame_;
+  const GnssVelocityEpoch epoch_;
+};
+
+/// The GNSS velocity epochs inside one node interval (after its first node, before the next) as
+/// one residual block on (q_i, v_i, bias): 2 rows per epoch. A 10-hour flight with 10-Hz GNSS and
+/// 1-s nodes has 324,000 such epochs; one Ceres residual block each cost about 450 bytes of Ceres
+/// bookkeeping and cost-function overhead beside the epoch's own data (measured with heaptrack).
+/// The robust loss acts on each epoch, as a loss on a 2-row residual block would: epoch e's
+/// residual is reweighted to f(s) r_e with s = |r_e|^2 and f^2 = rho(s) / s, so the cost
+/// 1/2 |f r_e|^2 = 1/2 rho(s) and the gradient rho'(s) J_e^T r_e are those of the loss; the
+/// Jacobian is the exact one of f(s) r_e, f (I + c r_e r_e^T) J_e with c = rho'/rho - 1/s (for
+/// Huber inside its scale f = 1 and c = 0). Only the Gauss-Newton curvature of the epochs beyond
+/// the scale differs from Ceres's own loss correction (test: FactorGraphFactors.
+/// IntervalVelocityFactorIsTheRobustSumOfItsEpochs).
+class GnssVelocityIntervalFactor final : public ceres::CostFunction {
+ public:
+  /// loss: not owned, may be null (no robust loss); it must outlive the factor.
+  /// epochs: how many will be added (the storage is reserved once: a doubling vector would
+  /// hold 16 places for 9 epochs).
+  GnssVelocityIntervalFactor(const NavInterval& interval, const ceres::LossFunction* loss,
+                             size_t epochs);
+  /// Adds the epoch at the end of the partial interval (t_i, t_m], t_m > t_i.
+  void Add(const NavInterval& partial, const Vec3& lever_arm_b_m, const Eigen::Vector2d& v_en_mps,
+           double sigma_v_mps, bool accel_bias_states);
+  size_t num_epochs() const { return epochs_.size(); }
+  /// Epoch e's residual without the robust loss, in sigmas (E, N).
+  Eigen::Vector2d EpochResidual(size_t e, double const* const* parameters) const;
+  double epoch_sigma_v_mps(size_t e) const { return epochs_[e].sigma_v_mps(); }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  const IntervalFrame frame_;
+  const ceres::LossFunction* loss_;
+  std::vector<GnssVelocityEpoch> epochs_;
 };
 
 /// GNSS position of the antenna at a node: kRows = 3 (east, north, up) or 1 (height only):
