@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "driftlab/core/earth.h"
@@ -702,6 +703,63 @@ TEST(FactorGraphMonteCarlo, NeesOfTwentySeedsIsInsideTheChiSquareBand) {
   }
   const double anees = nees_sum / kSeeds;
   // sum of 20 NEES ~ chi2(60): 2.5 % and 97.5 % points 40.48 and 83.30.
+  std::printf("average NEES %.3f (95 %% band [%.3f, %.3f]); per-axis mean z [%.2f %.2f %.2f]\n",
+              anees, 40.48 / kSeeds, 83.30 / kSeeds, mean_z.x(), mean_z.y(), mean_z.z());
+  EXPECT_EQ(converged, kSeeds);
+  EXPECT_GT(anees, 40.48 / kSeeds);
+  EXPECT_LT(anees, 83.30 / kSeeds);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(mean_z(i)), 0.67) << "axis " << i;
+}
+
+// 90 minutes straight and level: the drifts about the level axes are told from the initial tilt
+// and heading errors and the accelerometer biases only through the Earth rate and the slow
+// Schuler dynamics, so their sigmas are mostly those priors' share. A Monte Carlo whose flights
+// all start at the true attitude with zero accelerometer biases never realises that share (its
+// NEES was 1.14, below the band, with errors an eighth of the x sigma): each seed here draws the
+// initial attitude, velocity and position errors and the horizontal accelerometer biases from
+// the priors the smoother is given, as a real flight's would be.
+TEST(FactorGraphMonteCarlo, NinetyMinuteStraightNeesOfTwentySeedsIsInsideTheBand) {
+  sim::Scenario sc = test::HeliScenario();
+  sc.imu.rate_hz = 50;
+  sc.gnss.rate_hz = 2;
+  sc.profile = test::StraightProfile(5400.0, sc.profile.speed_mps);
+  SmootherOptions o = FactorGraph(test::SmootherNoiseOf(sc));
+  o.prior_heading_sigma_deg = 0.5;
+  constexpr int kSeeds = 20;
+  double nees_sum = 0.0;
+  Vec3 mean_z = Vec3::Zero();
+  int converged = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    std::mt19937_64 rng(7000 + static_cast<std::uint64_t>(seed));
+    std::normal_distribution<double> n(0.0, 1.0);
+    sc.imu.accel_bias_mps2 =
+        Vec3(o.prior_accel_bias_sigma_mps2 * n(rng), o.prior_accel_bias_sigma_mps2 * n(rng), 0.0);
+    const sim::SimOutput sim = sim::Simulate(sc, {static_cast<std::uint64_t>(seed)});
+    Flight flight = sim::ToFlight(sim);
+    const double tilt = units::DegToRad(o.prior_tilt_sigma_deg);
+    const Vec3 att_err(tilt * n(rng), tilt * n(rng),
+                       units::DegToRad(o.prior_heading_sigma_deg) * n(rng));
+    NavState& x0 = flight.initial;
+    x0.q_n_b = (QuatExp(att_err) * x0.q_n_b).normalized();  // navigation-frame rotation
+    x0.v_n += o.prior_velocity_sigma_mps * Vec3(n(rng), n(rng), n(rng));
+    const earth::Radii r = earth::RadiiAt(x0.lat_rad);
+    const double sp = flight.model.position_sigma_m;
+    x0.lat_rad += sp * n(rng) / (r.R_M + x0.h_m);
+    x0.lon_rad += sp * n(rng) / ((r.R_N + x0.h_m) * std::cos(x0.lat_rad));
+    x0.h_m += sp * n(rng);
+    const SmootherRun run = RunSmoother(flight, o);
+    converged += run.converged ? 1 : 0;
+    const Vec3 err = run.estimate.drift_b - sim.drift_b;
+    const Eigen::Matrix3d P = run.covariance_c.topLeftCorner<3, 3>();
+    const double nees = err.dot(P.ldlt().solve(err));
+    nees_sum += nees;
+    mean_z += err.cwiseQuotient(P.diagonal().cwiseSqrt()) / kSeeds;
+    std::printf(
+        "seed %2d: NEES %5.2f, %d it, error [%.4f %.4f %.4f] sigma [%.4f %.4f %.4f] deg/h\n", seed,
+        nees, run.iterations, err.x() * kToDegH, err.y() * kToDegH, err.z() * kToDegH,
+        std::sqrt(P(0, 0)) * kToDegH, std::sqrt(P(1, 1)) * kToDegH, std::sqrt(P(2, 2)) * kToDegH);
+  }
+  const double anees = nees_sum / kSeeds;
   std::printf("average NEES %.3f (95 %% band [%.3f, %.3f]); per-axis mean z [%.2f %.2f %.2f]\n",
               anees, 40.48 / kSeeds, 83.30 / kSeeds, mean_z.x(), mean_z.y(), mean_z.z());
   EXPECT_EQ(converged, kSeeds);
