@@ -15,7 +15,9 @@
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/kalman_track.h"
+#include "driftlab/estimators/static_estimator.h"
 #include "driftlab/ins/ins_runner.h"
+#include "driftlab/ins/stationary_detector.h"
 #include "driftlab/ins/strapdown.h"
 #include "driftlab/solvers/imu_preintegration.h"
 #include "driftlab/solvers/nav_factors.h"
@@ -213,13 +215,19 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(const SmootherOptions& o) {
   return nullptr;
 }
 
+/// A stationary segment and its static drift (estimators/static_estimator.h).
+struct RestSegment {
+  StationarySegment segment;
+  StaticSegmentEstimate drift;
+};
+
 /// The graph of one outer pass.
 class Graph {
  public:
   Graph(const Flight& flight, const SmootherOptions& o, const std::vector<Node>& nodes,
-        const std::vector<OffsetMeasurement>& offsets, const std::vector<NavState>& states,
-        const Vec6& bias)
-      : flight_(flight), o_(o), nodes_(nodes), offsets_(offsets) {
+        const std::vector<OffsetMeasurement>& offsets, const std::vector<RestSegment>& rests,
+        const std::vector<NavState>& states, const Vec6& bias)
+      : flight_(flight), o_(o), nodes_(nodes), offsets_(offsets), rests_(rests) {
     const size_t n = nodes.size();
     q_.resize(4 * n);
     v_.resize(3 * n);
@@ -266,6 +274,8 @@ class Graph {
   long num_parameters() const { return problem_->NumParameters(); }
   long num_residual_blocks() const { return problem_->NumResidualBlocks(); }
   long num_residuals() const { return problem_->NumResiduals(); }
+  int zupt_factors() const { return zupt_factors_; }
+  int vertical_drift_factors() const { return vertical_drift_factors_; }
   int bias_tangent() const { return o_.accel_bias_states ? 5 : 3; }
 
   /// Information of [node_0; bias tangent] with nodes 1..N eliminated (the graph is a chain
@@ -556,13 +566,46 @@ class Graph {
             nullptr, &q_[4 * i], &p_[3 * i]);
       }
     }
+
+    // Stationary segments (stationary.zupt), as the Kalman filter has them: zero velocity at the
+    // nodes at rest, at most one per zupt_interval_s, under the robust loss (the filter gates its
+    // updates), and once per segment its static drift along the body vertical at the segment's
+    // first node.
+    const StationaryOptions& st = flight_.stationary;
+    for (const RestSegment& r : rests_) {
+      auto it = std::lower_bound(nodes_.begin(), nodes_.end(), r.segment.from_ns,
+                                 [](const Node& a, TimeNs t) { return a.t_ns < t; });
+      bool first = true;
+      TimeNs last = 0;
+      for (; it != nodes_.end() && it->t_ns <= r.segment.to_ns; ++it) {
+        const size_t i = static_cast<size_t>(it - nodes_.begin());
+        if (first && r.drift.drift_b.allFinite()) {
+          const Vec3 up_b = states[i].C_n_b().transpose() * Vec3::UnitZ();
+          const double sigma = std::sqrt(
+              up_b.dot(r.drift.sigma_b.cwiseProduct(r.drift.sigma_b).asDiagonal() * up_b));
+          if (sigma > 0.0) {
+            problem_->AddResidualBlock(
+                VerticalDriftFactor::Create(up_b, up_b.dot(r.drift.drift_b), sigma), nullptr, b_);
+            ++vertical_drift_factors_;
+          }
+        }
+        if (!first && DtSeconds(last, it->t_ns) < st.zupt_interval_s - 1e-9) continue;
+        first = false;
+        last = it->t_ns;
+        problem_->AddResidualBlock(ZeroVelocityFactor::Create(st.zupt_sigma_mps), loss_.get(),
+                                   &v_[3 * i]);
+        ++zupt_factors_;
+      }
+    }
   }
 
   const Flight& flight_;
   const SmootherOptions& o_;
   const std::vector<Node>& nodes_;
   const std::vector<OffsetMeasurement>& offsets_;
+  const std::vector<RestSegment>& rests_;
   std::vector<double> q_, v_, p_;
+  int zupt_factors_ = 0, vertical_drift_factors_ = 0;
   double b_[kBiasBlock] = {0, 0, 0, 0, 0, 0};
   double longest_s_ = 0.0;
   std::unique_ptr<ceres::LossFunction> loss_;
@@ -631,6 +674,11 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   diag.figures.emplace_back("start_drift_y_deg_per_h", drift0.y() * kToDegH);
   diag.figures.emplace_back("start_drift_z_deg_per_h", drift0.z() * kToDegH);
 
+  std::vector<RestSegment> rests;
+  if (flight.stationary.zupt)
+    for (const StationarySegment& sg : DetectStationarySegments(flight))
+      rests.push_back({sg, EstimateStaticSegment(flight, sg.from_ns, sg.to_ns)});
+
   std::unique_ptr<Graph> graph;
   int gn_iterations = 0, passes = 0;
   bool converged = false;
@@ -639,7 +687,7 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   for (int pass = 1; pass <= o.max_iterations; ++pass) {
     t0 = Clock::now();
     graph.reset();  // one graph in memory at a time
-    graph = std::make_unique<Graph>(flight, o, nodes, offsets, states, bias);
+    graph = std::make_unique<Graph>(flight, o, nodes, offsets, rests, states, bias);
     build_s += Seconds(t0);
     t0 = Clock::now();
     const ceres::Solver::Summary sum = graph->Solve();
@@ -818,6 +866,9 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   fig("epochs", static_cast<double>(run.epochs.size()));
   fig("parameters", static_cast<double>(graph->num_parameters()));
   fig("residual_blocks", static_cast<double>(graph->num_residual_blocks()));
+  fig("stationary_segments", static_cast<double>(rests.size()));
+  fig("zupt_factors", graph->zupt_factors());
+  fig("vertical_drift_factors", graph->vertical_drift_factors());
   fig("final_cost", final_cost);
   fig("chi2_per_residual", chi2_per_residual);
   fig("gnss_mean_nis", mean_nis);
@@ -873,6 +924,12 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
                          gn_iterations, passes);
   sum += Format("GNSS epochs: %.0f used, %.0f down-weighted by the robust loss\n",
                 static_cast<double>(diag.updates), static_cast<double>(diag.rejected));
+  if (!rests.empty())
+    sum += Format(
+        "Stationary: %zu segment(s), %d zero-velocity factors (%.3g m/s), %d static "
+        "vertical-drift factors\n",
+        rests.size(), graph->zupt_factors(), flight.stationary.zupt_sigma_mps,
+        graph->vertical_drift_factors());
   if (!converged) {
     diag.notes.push_back("The factor graph did not converge (no estimate): " + ceres_message);
     diag.notes.push_back(

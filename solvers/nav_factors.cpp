@@ -425,6 +425,19 @@ ceres::CostFunction* NavPriorFactor::Create(const NavState& prior, const Vec3& s
       prior, w, Weight(sigma_v), Weight(sigma_pos), m_per_rad_lat, m_per_rad_lon));
 }
 
+ceres::CostFunction* ZeroVelocityFactor::Create(double sigma_mps) {
+  if (!(sigma_mps > 0.0)) throw std::invalid_argument("ZeroVelocityFactor: sigma not positive");
+  return new ceres::AutoDiffCostFunction<ZeroVelocityFactor, 2, 3>(
+      new ZeroVelocityFactor(sigma_mps));
+}
+
+ceres::CostFunction* VerticalDriftFactor::Create(const Vec3& up_b, double static_rad_s,
+                                                 double sigma_rad_s) {
+  if (!(sigma_rad_s > 0.0)) throw std::invalid_argument("VerticalDriftFactor: sigma not positive");
+  return new ceres::AutoDiffCostFunction<VerticalDriftFactor, 1, kBiasBlock>(
+      new VerticalDriftFactor(up_b, static_rad_s, sigma_rad_s));
+}
+
 ceres::CostFunction* BiasPriorFactor::Create(const Eigen::Matrix<double, kBiasBlock, 1>& mean,
                                              const Eigen::Matrix<double, kBiasBlock, 1>& sigma) {
   Eigen::Matrix<double, kBiasBlock, 1> w;

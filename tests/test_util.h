@@ -161,4 +161,36 @@ inline sim::MotionProfile StraightProfile(double duration_s, double speed_mps,
   return p;
 }
 
+/// At rest for rest_s, accelerate to 30 m/s, fly turns and straight legs for 12 minutes, slow
+/// down to a stop and rest rest_s more: a MEMS-class unit (VRW 0.3 m/s/sqrt(h)), 5 Hz GNSS.
+inline sim::Scenario GroundAndFlightScenario(double rest_s, const Vec3& drift_deg_per_h,
+                                             double arw_deg_per_sqrt_h) {
+  sim::Scenario sc;
+  sc.imu.rate_hz = 50.0;
+  sc.imu.gyro_drift_deg_per_h = drift_deg_per_h;
+  sc.imu.arw_deg_per_sqrt_h = arw_deg_per_sqrt_h;
+  sc.imu.vrw_mps_per_sqrt_h = 0.3;
+  sc.gnss.rate_hz = 5.0;
+  sc.gnss.sigma_v_mps = 0.1;
+  sc.profile = StraightProfile(rest_s, 0.0);
+  sc.profile.heading_deg = 30.0;
+  using T = sim::Segment::Type;
+  auto seg = [](T t, double a, double b) {
+    sim::Segment s;
+    s.type = t;
+    if (t == T::kStraight) s.duration_s = a;
+    if (t == T::kTurn) s.angle_deg = a, s.rate_deg_s = b;
+    if (t == T::kSpeed) s.to_mps = a, s.accel_mps2 = b;
+    return s;
+  };
+  sc.profile.segments.push_back(seg(T::kSpeed, 30.0, 1.5));
+  for (int i = 0; i < 3; ++i)
+    for (const sim::Segment& s : {seg(T::kStraight, 60, 0), seg(T::kTurn, 180, 6),
+                                  seg(T::kStraight, 60, 0), seg(T::kTurn, -270, 6)})
+      sc.profile.segments.push_back(s);
+  sc.profile.segments.push_back(seg(T::kSpeed, 0.0, 1.5));
+  sc.profile.segments.push_back(seg(T::kStraight, rest_s, 0));
+  return sc;
+}
+
 }  // namespace driftlab::test

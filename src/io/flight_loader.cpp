@@ -466,7 +466,8 @@ FlightSetup LoadFlightSetup(const std::string& yaml_path, const LoadOptions& opt
                   total_s);
     f.model.notes.push_back(
         line + list + ")" +
-        (f.stationary.zupt ? "; zero-velocity updates in the Kalman filter" : ""));
+        (f.stationary.zupt ? "; zero-velocity updates in the Kalman filter and the factor graph"
+                           : ""));
     if (!compare_methods_given) {
       setup.compare.methods.push_back("static");
       f.model.notes.push_back(

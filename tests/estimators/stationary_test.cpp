@@ -20,39 +20,9 @@ constexpr double kRestS = 120.0;
 constexpr double kArwDegPerSqrtH = 0.3;
 const Vec3 kDriftDegH(40.0, -25.0, 15.0);
 
-/// At rest for two minutes, accelerate to 30 m/s, fly turns and straight legs for 12 minutes,
-/// slow down to a stop and rest two minutes more: a MEMS-class unit, 5 Hz GNSS.
-sim::Scenario GroundAndFlight() {
-  sim::Scenario sc;
-  sc.imu.rate_hz = 50.0;
-  sc.imu.gyro_drift_deg_per_h = kDriftDegH;
-  sc.imu.arw_deg_per_sqrt_h = kArwDegPerSqrtH;
-  sc.imu.vrw_mps_per_sqrt_h = 0.3;
-  sc.gnss.rate_hz = 5.0;
-  sc.gnss.sigma_v_mps = 0.1;
-  sc.profile = test::StraightProfile(kRestS, 0.0);
-  sc.profile.heading_deg = 30.0;
-  using T = sim::Segment::Type;
-  auto seg = [](T t, double a, double b) {
-    sim::Segment s;
-    s.type = t;
-    if (t == T::kStraight) s.duration_s = a;
-    if (t == T::kTurn) s.angle_deg = a, s.rate_deg_s = b;
-    if (t == T::kSpeed) s.to_mps = a, s.accel_mps2 = b;
-    return s;
-  };
-  sc.profile.segments.push_back(seg(T::kSpeed, 30.0, 1.5));
-  for (int i = 0; i < 3; ++i)
-    for (const sim::Segment& s : {seg(T::kStraight, 60, 0), seg(T::kTurn, 180, 6),
-                                  seg(T::kStraight, 60, 0), seg(T::kTurn, -270, 6)})
-      sc.profile.segments.push_back(s);
-  sc.profile.segments.push_back(seg(T::kSpeed, 0.0, 1.5));
-  sc.profile.segments.push_back(seg(T::kStraight, kRestS, 0));
-  return sc;
-}
-
 Flight SimulatedFlight(std::uint64_t seed) {
-  Flight f = sim::ToFlight(sim::Simulate(GroundAndFlight(), {seed}));
+  Flight f = sim::ToFlight(
+      sim::Simulate(test::GroundAndFlightScenario(kRestS, kDriftDegH, kArwDegPerSqrtH), {seed}));
   f.model.heading_sigma_deg = 1.0;
   f.model.attitude_sigma_deg = 0.5;
   return f;

@@ -99,7 +99,12 @@ TEST(SmootherObservability, StationaryFlightWithoutHeadingPriorIsReported) {
   sc.imu.rate_hz = 50;
   sc.gnss.rate_hz = 2;
   const sim::SimOutput sim = sim::Simulate(sc, {});
-  const Flight flight = sim::ToFlight(sim);
+  // What GNSS velocity alone determines: without the rest's own information (zero velocity and
+  // the static drift along the vertical, which determine z; below, and
+  // smoother_stationary_test.cpp).
+  const Flight rest = sim::ToFlight(sim);
+  Flight flight = rest;
+  flight.stationary.zupt = false;
   SmootherOptions o = test::SmootherNoiseOf(sc);
   o.prior_heading_sigma_deg = 0.0;
   SmootherOptions linear = o;
@@ -142,6 +147,16 @@ TEST(SmootherObservability, StationaryFlightWithoutHeadingPriorIsReported) {
   // The along-track (north, body y) drift is well determined either way.
   EXPECT_LT(with.estimate.sigma_b.y() * kToDegH, 0.05);
   EXPECT_LT(std::abs(with.drift_b.y() - sim.drift_b.y()), 3.0 * with.estimate.sigma_b.y());
+
+  // With the rest: the vertical drift is the static one, to ARW / sqrt(T) over the 20 minutes.
+  const SmootherRun at_rest = RunSmoother(rest, o);
+  ASSERT_TRUE(at_rest.converged);
+  const double floor_deg_h = sc.imu.arw_deg_per_sqrt_h / std::sqrt(1200.0 / 3600.0);
+  std::printf("at rest, with the rest's factors: sigma z %.4f deg/h (ARW / sqrt(T) %.4f)\n",
+              at_rest.estimate.sigma_b.z() * kToDegH, floor_deg_h);
+  EXPECT_NEAR(at_rest.estimate.sigma_b.z() * kToDegH / floor_deg_h, 1.0, 0.1);
+  EXPECT_LT(std::abs(at_rest.drift_b.z() - sim.drift_b.z()), 3.0 * at_rest.estimate.sigma_b.z());
+  EXPECT_LT(at_rest.estimate.sigma_b.z(), 0.1 * with.estimate.sigma_b.z());
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ struct StationaryOptions {
   double accel_std_max_mps2 = 0.3;      ///< per axis (engine vibration on the ground: 0.02-0.1)
   double min_duration_s = 10.0;
   double margin_s = 1.0;
-  bool zupt = true;              ///< zero-velocity updates in the Kalman filter
+  bool zupt = true;  ///< zero-velocity updates in the Kalman filter and the factor graph
   double zupt_sigma_mps = 0.05;  ///< 1-sigma of a zero-velocity update (per axis)
   double zupt_interval_s = 1.0;  ///< one update this often while stationary
   bool Validate(std::string* why) const;

@@ -396,6 +396,43 @@ class NavPriorFactor {
   const double w_v_, w_pos_, m_lat_, m_lon_;
 };
 
+/// Zero velocity at a node of a stationary segment (the vehicle at rest on the ground), east and
+/// north as the Kalman filter's zero-velocity update: r = v_EN / sigma; parameter block v.
+class ZeroVelocityFactor {
+ public:
+  explicit ZeroVelocityFactor(double sigma_mps) : w_(1.0 / sigma_mps) {}
+  template <typename T>
+  bool operator()(const T* v, T* residual) const {
+    residual[0] = v[0] * T(w_);
+    residual[1] = v[1] * T(w_);
+    return true;
+  }
+  static ceres::CostFunction* Create(double sigma_mps);
+
+ private:
+  const double w_;
+};
+
+/// A stationary segment's static drift along the body vertical up_b (the one direction of the
+/// drift that zero velocity does not show: at rest it turns only the heading), as the Kalman
+/// filter's once-per-segment update: r = (up_b . drift - up_b . static) / sigma; parameter block
+/// the bias.
+class VerticalDriftFactor {
+ public:
+  VerticalDriftFactor(const Vec3& up_b, double static_rad_s, double sigma_rad_s)
+      : up_b_(up_b), z_(static_rad_s), w_(1.0 / sigma_rad_s) {}
+  template <typename T>
+  bool operator()(const T* b, T* residual) const {
+    residual[0] = (T(up_b_.x()) * b[0] + T(up_b_.y()) * b[1] + T(up_b_.z()) * b[2] - T(z_)) * T(w_);
+    return true;
+  }
+  static ceres::CostFunction* Create(const Vec3& up_b, double static_rad_s, double sigma_rad_s);
+
+ private:
+  const Vec3 up_b_;
+  const double z_, w_;
+};
+
 /// Prior on the bias block: r_i = (b_i - mean_i) / sigma_i (sigma 0: no prior on b_i).
 class BiasPriorFactor {
  public:
