@@ -334,10 +334,7 @@ CompareOutputs RunAndWriteComparison(const io::FlightSetup& setup, const std::st
       std::snprintf(line, sizeof line, "  %-12s %8s  %8s %8s %8s  %s\n", h.name.c_str(),
                     Cell(h.rms_h_mps, "%.3f").c_str(), Cell(jk.x(), "%.3g").c_str(),
                     Cell(jk.y(), "%.3g").c_str(), Cell(jk.z(), "%.3g").c_str(),
-                    !std::isfinite(h.rms_h_mps)    ? "not scored (no estimate)"
-                    : h.paired.best == h.name      ? "best"
-                    : h.paired.significantly_worse ? "significantly worse than the best"
-                                                   : "not significantly worse than the best");
+                    HeldOutVerdict(h).c_str());
       t += line;
     }
   } else if (!r.validation.skipped.empty()) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "driftlab/core/format.h"
 #include "driftlab/estimators/kalman_track.h"
 
 namespace driftlab {
@@ -222,6 +223,20 @@ void CompareWithBest(std::vector<HeldOutRow>* rows) {
   if (!best) return;
   const HeldOutRow ref = *best;
   for (HeldOutRow& r : *rows) r.paired = ComparePaired(r, ref);
+}
+
+std::string HeldOutVerdict(const HeldOutRow& row) {
+  if (!std::isfinite(row.rms_h_mps)) return "not scored (no estimate)";
+  std::string v = row.paired.best == row.name      ? "best"
+                  : row.paired.significantly_worse ? "significantly worse than the best"
+                                                   : "not significantly worse than the best";
+  const auto failed = std::count_if(row.fold_failure.begin(), row.fold_failure.end(),
+                                    [](const std::string& why) { return !why.empty(); });
+  if (failed > 0)
+    v += Format(" (scored on %ld of %zu folds: the others gave no estimate)",
+                static_cast<long>(row.fold_failure.size()) - static_cast<long>(failed),
+                row.fold_failure.size());
+  return v;
 }
 
 }  // namespace driftlab

@@ -174,6 +174,20 @@ TEST(HeldOutBest, APartlyScoredRowIsNotTheBestWhileACompleteOneExists) {
   std::vector<HeldOutRow> partial = {row("a", 5.0, {"x", ""}), row("b", 4.0, {"", "y"})};
   CompareWithBest(&partial);
   EXPECT_EQ(partial[0].paired.best, "b");
+
+  // The table's words: a partly scored row says on how many folds (the X-8 smoother with the
+  // noise in imu: read "not significantly worse than the best" on one fold of four).
+  EXPECT_EQ(HeldOutVerdict(rows[0]), "best");
+  EXPECT_EQ(HeldOutVerdict(rows[1]),
+            rows[1].paired.significantly_worse
+                ? "significantly worse than the best (scored on 1 of 4 folds: the others gave no "
+                  "estimate)"
+                : "not significantly worse than the best (scored on 1 of 4 folds: the others gave "
+                  "no estimate)");
+  EXPECT_EQ(HeldOutVerdict(row("none", kNaN, {"x", "y"})), "not scored (no estimate)");
+  HeldOutRow worse = row("worse", 40.0, {"", ""});
+  worse.paired.significantly_worse = true;
+  EXPECT_EQ(HeldOutVerdict(worse), "significantly worse than the best");
 }
 
 }  // namespace

@@ -95,6 +95,11 @@ PairedComparison ComparePaired(const HeldOutRow& row, const HeldOutRow& ref);
 /// Fill every row's `paired` against the row with the smallest rms_h_mps.
 void CompareWithBest(std::vector<HeldOutRow>* rows);
 
+/// The row's verdict in words, as the compare table prints it: "best", "significantly worse
+/// than the best", "not significantly worse than the best" or "not scored (no estimate)"; a row
+/// scored on only some folds (the others gave no estimate) says on how many.
+std::string HeldOutVerdict(const HeldOutRow& row);
+
 /// The flight with the gyros corrected by drift_b (rad/s): each increment minus drift_b times
 /// its interval (the first one's from the initial time).
 Flight WithGyroCorrection(const Flight& flight, const Vec3& drift_b);
