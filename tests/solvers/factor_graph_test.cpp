@@ -680,35 +680,52 @@ TEST(FactorGraphSmoother, GnssPositionFactorsTieTheNodesToTheFixes) {
           << "axis " << i;
 }
 
+/// Twenty Monte Carlo runs of the drifts against their covariances: every run converges, the
+/// average NEES (3 dof each; the sum ~ chi2(60)) is inside its two-sided 95 % band [40.48,
+/// 83.30] / 20 and no axis's mean z is beyond 0.67 (3 sigma of a mean of 20).
+class TwentySeedNees {
+ public:
+  static constexpr int kSeeds = 20;
+  void Add(int seed, const SmootherRun& run, const Vec3& truth_b) {
+    converged_ += run.converged ? 1 : 0;
+    const Vec3 err = run.estimate.drift_b - truth_b;
+    const Eigen::Matrix3d P = run.covariance_c.topLeftCorner<3, 3>();
+    const double nees = err.dot(P.ldlt().solve(err));
+    nees_sum_ += nees;
+    mean_z_ += err.cwiseQuotient(P.diagonal().cwiseSqrt()) / kSeeds;
+    std::printf(
+        "seed %2d: NEES %5.2f, %d it, error [%.4f %.4f %.4f] sigma [%.4f %.4f %.4f] deg/h\n", seed,
+        nees, run.iterations, err.x() * kToDegH, err.y() * kToDegH, err.z() * kToDegH,
+        std::sqrt(P(0, 0)) * kToDegH, std::sqrt(P(1, 1)) * kToDegH, std::sqrt(P(2, 2)) * kToDegH);
+  }
+  void Check() const {
+    const double anees = nees_sum_ / kSeeds;
+    std::printf("average NEES %.3f (95 %% band [%.3f, %.3f]); per-axis mean z [%.2f %.2f %.2f]\n",
+                anees, 40.48 / kSeeds, 83.30 / kSeeds, mean_z_.x(), mean_z_.y(), mean_z_.z());
+    EXPECT_EQ(converged_, kSeeds);
+    EXPECT_GT(anees, 40.48 / kSeeds);
+    EXPECT_LT(anees, 83.30 / kSeeds);
+    for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(mean_z_(i)), 0.67) << "axis " << i;
+  }
+
+ private:
+  double nees_sum_ = 0.0;
+  Vec3 mean_z_ = Vec3::Zero();
+  int converged_ = 0;
+};
+
 // The same consistency check as SmootherMonteCarlo.NeesOfTwentySeedsIsInsideTheChiSquareBand
 // (smoother_monte_carlo_test.cpp) with the factor graph: 20 seeds of the 20-minute helicopter
 // flight, average NEES of the 3 drifts inside the two-sided 95 % chi-square band.
 TEST(FactorGraphMonteCarlo, NeesOfTwentySeedsIsInsideTheChiSquareBand) {
   const sim::Scenario sc = test::TwentyMinuteHeli(2);
   const SmootherOptions o = FactorGraph(test::SmootherNoiseOf(sc));
-  constexpr int kSeeds = 20;
-  double nees_sum = 0.0;
-  Vec3 mean_z = Vec3::Zero();
-  int converged = 0;
-  for (int seed = 1; seed <= kSeeds; ++seed) {
+  TwentySeedNees tally;
+  for (int seed = 1; seed <= TwentySeedNees::kSeeds; ++seed) {
     const sim::SimOutput sim = sim::Simulate(sc, {static_cast<std::uint64_t>(seed)});
-    const SmootherRun run = RunSmoother(sim::ToFlight(sim), o);
-    converged += run.converged ? 1 : 0;
-    const Vec3 err = run.estimate.drift_b - sim.drift_b;
-    const Eigen::Matrix3d P = run.covariance_c.topLeftCorner<3, 3>();
-    const double nees = err.dot(P.ldlt().solve(err));
-    nees_sum += nees;
-    mean_z += err.cwiseQuotient(P.diagonal().cwiseSqrt()) / kSeeds;
-    std::printf("seed %2d: NEES %5.2f, %d it\n", seed, nees, run.iterations);
+    tally.Add(seed, RunSmoother(sim::ToFlight(sim), o), sim.drift_b);
   }
-  const double anees = nees_sum / kSeeds;
-  // sum of 20 NEES ~ chi2(60): 2.5 % and 97.5 % points 40.48 and 83.30.
-  std::printf("average NEES %.3f (95 %% band [%.3f, %.3f]); per-axis mean z [%.2f %.2f %.2f]\n",
-              anees, 40.48 / kSeeds, 83.30 / kSeeds, mean_z.x(), mean_z.y(), mean_z.z());
-  EXPECT_EQ(converged, kSeeds);
-  EXPECT_GT(anees, 40.48 / kSeeds);
-  EXPECT_LT(anees, 83.30 / kSeeds);
-  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(mean_z(i)), 0.67) << "axis " << i;
+  tally.Check();
 }
 
 // 90 minutes straight and level: the drifts about the level axes are told from the initial tilt
@@ -725,11 +742,8 @@ TEST(FactorGraphMonteCarlo, NinetyMinuteStraightNeesOfTwentySeedsIsInsideTheBand
   sc.profile = test::StraightProfile(5400.0, sc.profile.speed_mps);
   SmootherOptions o = FactorGraph(test::SmootherNoiseOf(sc));
   o.prior_heading_sigma_deg = 0.5;
-  constexpr int kSeeds = 20;
-  double nees_sum = 0.0;
-  Vec3 mean_z = Vec3::Zero();
-  int converged = 0;
-  for (int seed = 1; seed <= kSeeds; ++seed) {
+  TwentySeedNees tally;
+  for (int seed = 1; seed <= TwentySeedNees::kSeeds; ++seed) {
     std::mt19937_64 rng(7000 + static_cast<std::uint64_t>(seed));
     std::normal_distribution<double> n(0.0, 1.0);
     sc.imu.accel_bias_mps2 =
@@ -747,25 +761,9 @@ TEST(FactorGraphMonteCarlo, NinetyMinuteStraightNeesOfTwentySeedsIsInsideTheBand
     x0.lat_rad += sp * n(rng) / (r.R_M + x0.h_m);
     x0.lon_rad += sp * n(rng) / ((r.R_N + x0.h_m) * std::cos(x0.lat_rad));
     x0.h_m += sp * n(rng);
-    const SmootherRun run = RunSmoother(flight, o);
-    converged += run.converged ? 1 : 0;
-    const Vec3 err = run.estimate.drift_b - sim.drift_b;
-    const Eigen::Matrix3d P = run.covariance_c.topLeftCorner<3, 3>();
-    const double nees = err.dot(P.ldlt().solve(err));
-    nees_sum += nees;
-    mean_z += err.cwiseQuotient(P.diagonal().cwiseSqrt()) / kSeeds;
-    std::printf(
-        "seed %2d: NEES %5.2f, %d it, error [%.4f %.4f %.4f] sigma [%.4f %.4f %.4f] deg/h\n", seed,
-        nees, run.iterations, err.x() * kToDegH, err.y() * kToDegH, err.z() * kToDegH,
-        std::sqrt(P(0, 0)) * kToDegH, std::sqrt(P(1, 1)) * kToDegH, std::sqrt(P(2, 2)) * kToDegH);
+    tally.Add(seed, RunSmoother(flight, o), sim.drift_b);
   }
-  const double anees = nees_sum / kSeeds;
-  std::printf("average NEES %.3f (95 %% band [%.3f, %.3f]); per-axis mean z [%.2f %.2f %.2f]\n",
-              anees, 40.48 / kSeeds, 83.30 / kSeeds, mean_z.x(), mean_z.y(), mean_z.z());
-  EXPECT_EQ(converged, kSeeds);
-  EXPECT_GT(anees, 40.48 / kSeeds);
-  EXPECT_LT(anees, 83.30 / kSeeds);
-  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(mean_z(i)), 0.67) << "axis " << i;
+  tally.Check();
 }
 
 class FactorGraphStraight : public ::testing::Test {
