@@ -17,7 +17,6 @@
 #include "driftlab/estimators/kalman_track.h"
 #include "driftlab/estimators/static_estimator.h"
 #include "driftlab/ins/ins_runner.h"
-#include "driftlab/ins/stationary_detector.h"
 #include "driftlab/ins/strapdown.h"
 #include "driftlab/solvers/imu_preintegration.h"
 #include "driftlab/solvers/nav_factors.h"
@@ -215,18 +214,13 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(const SmootherOptions& o) {
   return nullptr;
 }
 
-/// A stationary segment and its static drift (estimators/static_estimator.h).
-struct RestSegment {
-  StationarySegment segment;
-  StaticSegmentEstimate drift;
-};
-
 /// The graph of one outer pass.
 class Graph {
  public:
   Graph(const Flight& flight, const SmootherOptions& o, const std::vector<Node>& nodes,
-        const std::vector<OffsetMeasurement>& offsets, const std::vector<RestSegment>& rests,
-        const std::vector<NavState>& states, const Vec6& bias)
+        const std::vector<OffsetMeasurement>& offsets,
+        const std::vector<StaticSegmentEstimate>& rests, const std::vector<NavState>& states,
+        const Vec6& bias)
       : flight_(flight), o_(o), nodes_(nodes), offsets_(offsets), rests_(rests) {
     const size_t n = nodes.size();
     q_.resize(4 * n);
@@ -491,7 +485,7 @@ class Graph {
     };
     // The epochs inside one node interval, through the running preintegration from the node at
     // their time, as one residual block with the robust loss on each epoch.
-    auto add_interval = [&](size_t node, const NavInterval& frame, TimeNs t_a, size_t* k,
+    auto add_interval = [&](size_t node, const IntervalFrame& frame, TimeNs t_a, size_t* k,
                             NavInterval* m) {
       std::unique_ptr<GnssVelocityIntervalFactor> f;
       std::vector<size_t> ids;  // the flight's GNSS index of each of f's epochs
@@ -527,8 +521,7 @@ class Graph {
       NavInterval m;
       m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
       SetNavFrameRates(states[i], states[i + 1], &m);
-      const NavInterval frame = m;
-      const TimeNs t_a = add_interval(i, frame, nodes_[i].t_ns, &k, &m);
+      const TimeNs t_a = add_interval(i, IntervalFrame::Of(m), nodes_[i].t_ns, &k, &m);
       integ.Integrate(t_a, nodes_[i + 1].t_ns, &k, &m);
       longest_s_ = std::max(longest_s_, m.pre.dt_s());
       problem_->AddResidualBlock(AnalyticImuFactor::Create(m, o.accel_bias_states), nullptr,
@@ -540,8 +533,7 @@ class Graph {
       NavInterval m;
       m.pre = ImuPreintegration(bias.head<3>(), bias.tail<3>());
       SetNavFrameRates(states[n - 1], states[n - 1], &m);
-      const NavInterval frame = m;
-      add_interval(n - 1, frame, nodes_[n - 1].t_ns, &k, &m);
+      add_interval(n - 1, IntervalFrame::Of(m), nodes_[n - 1].t_ns, &k, &m);
     }
 
     // GNSS velocity and height (or position) at the GNSS nodes.
@@ -572,20 +564,19 @@ class Graph {
     // updates), and once per segment its static drift along the body vertical at the segment's
     // first node.
     const StationaryOptions& st = flight_.stationary;
-    for (const RestSegment& r : rests_) {
-      auto it = std::lower_bound(nodes_.begin(), nodes_.end(), r.segment.from_ns,
+    for (const StaticSegmentEstimate& r : rests_) {
+      auto it = std::lower_bound(nodes_.begin(), nodes_.end(), r.from_ns,
                                  [](const Node& a, TimeNs t) { return a.t_ns < t; });
       bool first = true;
       TimeNs last = 0;
-      for (; it != nodes_.end() && it->t_ns <= r.segment.to_ns; ++it) {
+      for (; it != nodes_.end() && it->t_ns <= r.to_ns; ++it) {
         const size_t i = static_cast<size_t>(it - nodes_.begin());
-        if (first && r.drift.drift_b.allFinite()) {
+        if (first && r.drift_b.allFinite()) {
           const Vec3 up_b = states[i].C_n_b().transpose() * Vec3::UnitZ();
-          const double sigma = std::sqrt(
-              up_b.dot(r.drift.sigma_b.cwiseProduct(r.drift.sigma_b).asDiagonal() * up_b));
+          const double sigma = SigmaAlong(r, up_b);
           if (sigma > 0.0) {
             problem_->AddResidualBlock(
-                VerticalDriftFactor::Create(up_b, up_b.dot(r.drift.drift_b), sigma), nullptr, b_);
+                VerticalDriftFactor::Create(up_b, up_b.dot(r.drift_b), sigma), nullptr, b_);
             ++vertical_drift_factors_;
           }
         }
@@ -603,7 +594,7 @@ class Graph {
   const SmootherOptions& o_;
   const std::vector<Node>& nodes_;
   const std::vector<OffsetMeasurement>& offsets_;
-  const std::vector<RestSegment>& rests_;
+  const std::vector<StaticSegmentEstimate>& rests_;  ///< the stationary segments
   std::vector<double> q_, v_, p_;
   int zupt_factors_ = 0, vertical_drift_factors_ = 0;
   double b_[kBiasBlock] = {0, 0, 0, 0, 0, 0};
@@ -674,10 +665,9 @@ SmootherRun RunFactorGraphSmoother(const Flight& flight, const SmootherOptions& 
   diag.figures.emplace_back("start_drift_y_deg_per_h", drift0.y() * kToDegH);
   diag.figures.emplace_back("start_drift_z_deg_per_h", drift0.z() * kToDegH);
 
-  std::vector<RestSegment> rests;
-  if (flight.stationary.zupt)
-    for (const StationarySegment& sg : DetectStationarySegments(flight))
-      rests.push_back({sg, EstimateStaticSegment(flight, sg.from_ns, sg.to_ns)});
+  const std::vector<StaticSegmentEstimate> rests = flight.stationary.zupt
+                                                       ? EstimateStaticSegments(flight)
+                                                       : std::vector<StaticSegmentEstimate>{};
 
   std::unique_ptr<Graph> graph;
   int gn_iterations = 0, passes = 0;

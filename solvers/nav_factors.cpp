@@ -338,10 +338,10 @@ bool AnalyticGnssVelocityFactor::Evaluate(double const* const* parameters, doubl
   return true;
 }
 
-GnssVelocityIntervalFactor::GnssVelocityIntervalFactor(const NavInterval& interval,
+GnssVelocityIntervalFactor::GnssVelocityIntervalFactor(const IntervalFrame& frame,
                                                        const ceres::LossFunction* loss,
                                                        size_t epochs)
-    : frame_(IntervalFrame::Of(interval)), loss_(loss) {
+    : frame_(frame), loss_(loss) {
   epochs_.reserve(epochs);
   mutable_parameter_block_sizes()->push_back(4);
   mutable_parameter_block_sizes()->push_back(3);

@@ -99,8 +99,7 @@ class ClosedLoopFilter : public InsObserver {
     const StaticSegmentEstimate& se = segment_drift_[segment];
     if (!se.drift_b.allFinite()) return;
     const Vec3 up_b = vertical_b_[segment];
-    const double sigma =
-        std::sqrt(up_b.dot(se.sigma_b.cwiseProduct(se.sigma_b).asDiagonal() * up_b));
+    const double sigma = SigmaAlong(se, up_b);
     const double z = up_b.dot(se.drift_b - drift_total_b_);
     ErrVec h = ErrVec::Zero(n_);
     h.segment<3>(kDriftX) = up_b;

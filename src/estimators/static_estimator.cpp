@@ -95,17 +95,25 @@ StaticSegmentEstimate EstimateStaticSegment(const Flight& flight, TimeNs from_ns
   return out;
 }
 
+std::vector<StaticSegmentEstimate> EstimateStaticSegments(const Flight& flight) {
+  std::vector<StaticSegmentEstimate> out;
+  for (const StationarySegment& s : DetectStationarySegments(flight))
+    out.push_back(EstimateStaticSegment(flight, s.from_ns, s.to_ns));
+  return out;
+}
+
+double SigmaAlong(const StaticSegmentEstimate& segment, const Vec3& u_b) {
+  return std::sqrt(u_b.dot(segment.sigma_b.cwiseProduct(segment.sigma_b).asDiagonal() * u_b));
+}
+
 DriftEstimate StaticEstimator::Run(const Flight& flight) {
   const auto wall0 = std::chrono::steady_clock::now();
   DriftEstimate e;
   e.method = name();
   EstimatorDiagnostics& dg = e.diagnostics;
-  const std::vector<StationarySegment> segments = DetectStationarySegments(flight);
   std::vector<StaticSegmentEstimate> est;
-  for (const StationarySegment& s : segments) {
-    StaticSegmentEstimate se = EstimateStaticSegment(flight, s.from_ns, s.to_ns);
+  for (const StaticSegmentEstimate& se : EstimateStaticSegments(flight))
     if (se.drift_b.allFinite() && se.sigma_b.allFinite()) est.push_back(se);
-  }
   double total_s = 0.0;
   for (const StaticSegmentEstimate& s : est) total_s += DtSeconds(s.from_ns, s.to_ns);
   dg.figures = {{"segments", static_cast<double>(est.size())}, {"stationary_s", total_s}};

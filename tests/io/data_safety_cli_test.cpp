@@ -158,19 +158,19 @@ TEST(DataSafetyCli, AnOutputFolderHoldingAnInputIsRefused) {
 TEST(DataSafetyCli, StaleTemporaryFoldersOfDeadProcessesAreRemoved) {
   FlightCopy f("stale");
   const fs::path root = f.dir.path();
-  // A process id that is not running: a child that has exited and been reaped.
-  const pid_t dead = fork();
-  if (dead == 0) _exit(0);
-  waitpid(dead, nullptr, 0);
-  const std::string suffix = HostName() + "-" + std::to_string(dead);
+  // The suffix of a process id that is not running: a child that has exited and been reaped.
+  auto dead_suffix = [] {
+    const pid_t dead = fork();
+    if (dead == 0) _exit(0);
+    waitpid(dead, nullptr, 0);
+    return HostName() + "-" + std::to_string(dead);
+  };
+  const std::string suffix = dead_suffix();
   fs::create_directories(root / ("out.tmp-" + suffix));
   std::ofstream(root / ("out.tmp-" + suffix) / ".driftlab-result") << "driftlab result: ins\n";
   std::ofstream(root / ("out.tmp-" + suffix) / "nav.csv") << "half-written\n";
   // Killed while writing its marker: nothing in the folder but an unfinished marker file.
-  const pid_t dead2 = fork();
-  if (dead2 == 0) _exit(0);
-  waitpid(dead2, nullptr, 0);
-  const std::string suffix2 = HostName() + "-" + std::to_string(dead2);
+  const std::string suffix2 = dead_suffix();
   fs::create_directories(root / ("out.tmp-" + suffix2));
   std::ofstream(root / ("out.tmp-" + suffix2) / ".driftlab-result") << "drift";
   // Same pattern, but not ours (no marker, not empty): a user's folder is never removed.

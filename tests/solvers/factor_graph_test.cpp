@@ -364,7 +364,7 @@ TEST(FactorGraphFactors, IntervalVelocityFactorIsTheRobustSumOfItsEpochs) {
   const ceres::HuberLoss huber(scale);
   double fd_error[3] = {0.0, 0.0, 0.0};
   for (const bool robust : {false, true}) {
-    GnssVelocityIntervalFactor interval(frame, robust ? &huber : nullptr, 3);
+    GnssVelocityIntervalFactor interval(IntervalFrame::Of(frame), robust ? &huber : nullptr, 3);
     double cost_singles = 0.0;
     Eigen::VectorXd gradient_singles = Eigen::VectorXd::Zero(3 + 3 + kBiasBlock);
     Eigen::VectorXd r_singles(6);

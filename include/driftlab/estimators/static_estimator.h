@@ -15,6 +15,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "driftlab/estimators/estimator.h"
 
@@ -37,5 +38,12 @@ class StaticEstimator : public DriftEstimator {
 
 /// One segment's drift and sigma (exposed for the tests).
 StaticSegmentEstimate EstimateStaticSegment(const Flight& flight, TimeNs from_ns, TimeNs to_ns);
+
+/// The estimate of every stationary segment of the flight (DetectStationarySegments), in time
+/// order; a segment without an estimate has NaN drifts.
+std::vector<StaticSegmentEstimate> EstimateStaticSegments(const Flight& flight);
+
+/// The sigma of a segment's drift along the unit body direction u_b (its axes independent).
+double SigmaAlong(const StaticSegmentEstimate& segment, const Vec3& u_b);
 
 }  // namespace driftlab

@@ -296,7 +296,7 @@ class GnssVelocityIntervalFactor final : public ceres::CostFunction {
   /// loss: not owned, may be null (no robust loss); it must outlive the factor.
   /// epochs: how many will be added (the storage is reserved once: a doubling vector would
   /// hold 16 places for 9 epochs).
-  GnssVelocityIntervalFactor(const NavInterval& interval, const ceres::LossFunction* loss,
+  GnssVelocityIntervalFactor(const IntervalFrame& frame, const ceres::LossFunction* loss,
                              size_t epochs);
   /// Adds the epoch at the end of the partial interval (t_i, t_m], t_m > t_i.
   void Add(const NavInterval& partial, const Vec3& lever_arm_b_m, const Eigen::Vector2d& v_en_mps,
