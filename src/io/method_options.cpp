@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "driftlab/core/format.h"
 #include "driftlab/core/units.h"
 
 namespace driftlab::io {
@@ -320,6 +321,15 @@ void Record(const YamlMap& section, const std::string& name, const Options& o,
     const std::string source = section.Has(l.option) ? name : model->SourceOf(l.model_key);
     model->entries.push_back(
         {name + "." + l.option, o.*l.option_field, source.empty() ? "default" : source});
+    // A method's own value that differs from the flight model's holds for that method only:
+    // the others run with the model's, which a user who declared it once per method may not see.
+    if (section.Has(l.option) && o.*l.option_field != model->*l.model_field) {
+      model->notes.push_back(
+          Format("%s.%s: %g for %s only; the flight model's %s is %g and the "
+                 "other methods use it (declare it there to use it in all)",
+                 name.c_str(), l.option, o.*l.option_field, name.c_str(), l.model_key,
+                 model->*l.model_field));
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_util.h"
+#include "driftlab/core/format.h"
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/estimators/kalman_estimator.h"
@@ -63,8 +64,18 @@ TEST(FlightModel, PrecedenceIsMethodThenImuThenGradeThenDefault) {
   EXPECT_EQ(m.SourceOf("smoother.prior_drift_sigma_deg_per_h"), "grade");
   EXPECT_EQ(m.SourceOf("kalman.arw_deg_per_sqrt_h"), "imu");
   EXPECT_DOUBLE_EQ(s.kalman.heading_sigma_deg, s.smoother.prior_heading_sigma_deg);
-  EXPECT_TRUE(m.notes.size() == 1 && m.notes[0].find("initial: no uncertainty given") == 0)
-      << (m.notes.empty() ? "" : m.notes[0]);
+  ASSERT_EQ(m.notes.size(), 2u);
+  EXPECT_EQ(m.notes[0].find("initial: no uncertainty given"), 0u) << m.notes[0];
+  // The method's own value holds for it only, and the user is told which one the others use.
+  EXPECT_EQ(m.notes[1],
+            "kalman.drift_sigma_deg_per_h: 300 for kalman only; the flight model's "
+            "imu.drift_sigma_deg_per_h is " +
+                Format("%g", mems->drift_sigma_deg_per_h) +
+                " and the other methods use it (declare it there to use it in all)");
+  // A method's value equal to the model's is no override: no note.
+  const std::string same = GoodFlight(dir, "kalman: {arw_deg_per_sqrt_h: 0.25}\n",
+                                      "grade: mems, arw_deg_per_sqrt_h: 0.25");
+  EXPECT_EQ(io::LoadFlightSetup(same).flight.model.notes.size(), 1u);
 }
 
 TEST(FlightModel, AFlightThatStatesNoSensorGetsANoteNamingTheAssumedGrade) {
