@@ -12,8 +12,10 @@
 # state at 30 s: position and velocity interpolated from the GPS, attitude from the onboard EKF
 # (nav.csv) at that frame.
 name: umn_thor_flight75
-imu: {file: ../datasets/umn-thor-flight75/imu.csv, format: umn_thor, axes: frd,
-      grade: mems}   # MEMS-class unit (docs/flight_model.md): priors for every method
+# MEMS-class unit (docs/flight_model.md): drifts of thousands of deg/h and a noisy gyro, declared
+# once here for every method (a value in a method's section would hold for that method only).
+imu: {file: ../datasets/umn-thor-flight75/imu.csv, format: umn_thor, axes: frd, grade: mems,
+      drift_sigma_deg_per_h: 3000, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}
 gnss: {file: ../datasets/umn-thor-flight75/gps.csv, format: umn_thor, latency_s: 0.0, sigma_v_mps: 0.3}
 onboard_gyro_bias: {file: ../datasets/umn-thor-flight75/nav.csv, format: umn_thor_nav}
 initial: {t_s: 30.0, lat_deg: 45.3288373702, lon_deg: -93.2309521584, h_m: 249.415,
@@ -22,7 +24,4 @@ initial: {t_s: 30.0, lat_deg: 45.3288373702, lon_deg: -93.2309521584, h_m: 249.4
           # attitude from the onboard filter on the ground: a few degrees of tilt and heading
           attitude_sigma_deg: 3, heading_sigma_deg: 10, velocity_sigma_mps: 1.0}
 end_t_s: 696.0
-# MEMS-class unit: drifts of thousands of deg/h and a noisy gyro; the closed-loop filter
-# (the default mode) with wide priors.
-kalman: {drift_sigma_deg_per_h: 3000, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}
-# The smoother starts from the flight model (grade: mems and the initial sigmas above).
+# The Kalman filter (closed loop, the default mode) and the smoother start from that flight model.

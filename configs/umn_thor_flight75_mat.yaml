@@ -19,7 +19,10 @@ imu:
     columns: {t_s: time, p_radps: p, q_radps: q, r_radps: r, ax_mps2: ax, ay_mps2: ay,
               az_mps2: az, imu_status: imuStatus}
   axes: frd
-  grade: mems
+  grade: mems   # and the unit's noise and drift prior, declared once for every method
+  drift_sigma_deg_per_h: 3000
+  arw_deg_per_sqrt_h: 1.0
+  vrw_mps_per_sqrt_h: 1.0
   restore_raw: false
 gnss:
   file: ../../shared/datasets/umn-thor-flight75/thor_flight75_WaypointTracker_150squareWaypointNew_2012_10_10.mat
@@ -38,4 +41,3 @@ initial: {t_s: 30.0, lat_deg: 45.3288373702, lon_deg: -93.2309521584, h_m: 249.4
           roll_deg: 2.449, pitch_deg: 10.754, heading_deg: 83.462,
           attitude_sigma_deg: 3, heading_sigma_deg: 10, velocity_sigma_mps: 1.0}
 end_t_s: 696.0
-kalman: {drift_sigma_deg_per_h: 3000, arw_deg_per_sqrt_h: 1.0, vrw_mps_per_sqrt_h: 1.0}

@@ -307,9 +307,9 @@ TEST(MatBundledLogs, TheOriginalThorLogGivesTheSamplesOfItsCsvExtract) {
   std::string y = test::ReadFileText(test::SourcePath("configs/umn_thor_flight75.yaml"));
   for (size_t at = y.find("../datasets"); at != std::string::npos; at = y.find("../datasets"))
     y.replace(at, 11, test::SourcePath("datasets"));
-  const size_t grade = y.find("grade: mems}");
+  const size_t grade = y.find("grade: mems,");
   ASSERT_NE(grade, std::string::npos);
-  y.replace(grade, 12, "grade: mems, restore_raw: false}");
+  y.replace(grade, 12, "grade: mems, restore_raw: false,");
   std::ofstream(dir / "thor.yaml") << y;
   const Flight csv = LoadFlight(dir / "thor.yaml");
   const Flight mat = LoadFlight(mat_yaml);
