@@ -240,17 +240,25 @@ void OpenResultFolder(const std::string& final_path_in, const std::string& kind,
   if (ec) throw InputError(what, "cannot create '" + parent.string() + "': " + ec.message());
   RemoveStaleTempFolders(final_path);
   const std::string temp = final_path + ".tmp-" + HostName() + "-" + std::to_string(::getpid());
-  Register(temp, "");  // from before it exists: a signal at any point removes it
-  fs::remove_all(temp, ec);
-  fs::create_directory(temp, ec);
-  if (ec) {
-    Unregister(temp);
-    throw InputError(what, "cannot create '" + temp + "': " + ec.message());
+  {
+    // Created, marked and renamed under the registry mutex, as OutputDir does: the signal thread
+    // either finds the folder done (renamed or removed) or has stopped the run before it
+    // exists. (Registered before and created after, a signal between the two let the signal
+    // thread remove nothing and exit while this thread created the folder: it survived.)
+    std::lock_guard<std::mutex> lock(RegistryMutex());
+    if (g_interrupted) WaitForSignalExit();
+    fs::remove_all(temp, ec);
+    fs::create_directory(temp, ec);
+    if (ec) throw InputError(what, "cannot create '" + temp + "': " + ec.message());
+    try {
+      WriteMarker(temp, kind);
+    } catch (...) {
+      fs::remove_all(temp, ec);
+      throw;
+    }
+    fs::rename(temp, final_path, ec);  // replaces an empty folder; fails on a non-empty one
+    if (ec) fs::remove_all(temp, ec);
   }
-  WriteMarker(temp, kind);
-  fs::rename(temp, final_path, ec);  // replaces an empty folder; fails on a non-empty one
-  if (ec) fs::remove_all(temp, ec);
-  Unregister(temp);
   if (!IsResultFolder(final_path, kind)) CheckOutputTarget(final_path, kind, inputs, what);
   if (!IsResultFolder(final_path, kind))
     throw InputError(what, "cannot create '" + final_path + "' as a driftlab " + kind + " folder");
