@@ -11,6 +11,7 @@
 #include "driftlab/core/input_error.h"
 #include "driftlab/core/units.h"
 #include "driftlab/ins/strapdown.h"
+#include "driftlab/solvers/drift_constancy.h"
 #include "driftlab/solvers/factor_graph_smoother.h"
 #include "driftlab/solvers/smoother_factors.h"
 
@@ -71,8 +72,11 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
   // the ARW/VRW covariance and would have to be hard constraints). So it runs linear, and says so.
   const bool zero_noise_fallback = o.formulation == SmootherFormulation::kFactorGraph &&
                                    o.process_noise == SmootherProcessNoise::kZero;
-  if (o.formulation == SmootherFormulation::kFactorGraph && !zero_noise_fallback)
-    return RunFactorGraphSmoother(flight, o);
+  if (o.formulation == SmootherFormulation::kFactorGraph && !zero_noise_fallback) {
+    SmootherRun run = RunFactorGraphSmoother(flight, o);
+    if (o.ConstancyCheckRuns()) CheckDriftConstancy(flight, o, &run);
+    return run;
+  }
   const auto t_start = Clock::now();
   std::string why;
   if (!o.Validate(&why)) throw InputError(flight.config_path, why);
@@ -451,7 +455,10 @@ SmootherRun RunSmoother(const Flight& flight, const SmootherOptions& o) {
 }
 
 DriftEstimate SmootherEstimator::Run(const Flight& flight) {
-  return RunSmoother(flight, options_).estimate;
+  if (sigma_checks_) return RunSmoother(flight, options_).estimate;
+  SmootherOptions o = options_;
+  o.constancy_check = SmootherConstancyCheck::kOff;
+  return RunSmoother(flight, o).estimate;
 }
 
 }  // namespace driftlab::solvers

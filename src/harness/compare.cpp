@@ -101,6 +101,7 @@ ComparisonResult RunComparison(const Flight& flight,
     const size_t n_est = estimators.size();
     std::vector<std::vector<Vec3>> drift(n_est, std::vector<Vec3>(ho.folds, Vec3::Constant(kNaN)));
     std::vector<std::vector<std::string>> failure(n_est, std::vector<std::string>(ho.folds));
+    for (auto& e : estimators) e->SetSigmaChecks(false);  // the folds score the drift alone
     for (int f = 0; f < ho.folds; ++f) {
       const Flight training = TrainingFlight(flight, plan, f);
       for (size_t i = 0; i < n_est; ++i) {
@@ -117,6 +118,7 @@ ComparisonResult RunComparison(const Flight& flight,
         }
       }
     }
+    for (auto& e : estimators) e->SetSigmaChecks(true);
     for (size_t i = 0; i < n_est; ++i) {
       HeldOutRow row = ScoreHeldOut(flight, plan, options.heldout_alignment, estimators[i]->name(),
                                     drift[i], failure[i]);

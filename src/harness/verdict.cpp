@@ -17,6 +17,17 @@ double Figure(const DriftEstimate& e, const std::string& key) {
 
 bool Contains(const std::string& s, const char* what) { return s.find(what) != std::string::npos; }
 
+/// The method found the drift moving along the flight on axis i (the smoother's halves
+/// disagree): its sigma carries that, which interleaved held-out folds cannot see (each fold
+/// keeps three quarters of every part of the flight), so a small fold spread is no sign of a
+/// conservative sigma.
+bool SaysDriftMoves(const DriftEstimate& e, int i) {
+  const std::string key = Format("axis %c: the two halves of the flight disagree", "xyz"[i]);
+  for (const std::string& n : e.diagnostics.notes)
+    if (Contains(n, key.c_str())) return true;
+  return false;
+}
+
 }  // namespace
 
 const char* VerdictName(VerdictLevel level) {
@@ -140,7 +151,7 @@ Verdict JudgeEstimate(const DriftEstimate& e, const Flight& flight, const HeldOu
               Format("axis %c: sigma %.3g deg/h, but the held-out folds spread by %.3g deg/h "
                      "(jackknife): the data contradict the sigma",
                      "xyz"[i], s * k, j * k));
-        else if (j < s / kVerdictSigmaSpreadRatio)
+        else if (j < s / kVerdictSigmaSpreadRatio && !SaysDriftMoves(e, i))
           doubt(Format(
               "axis %c: sigma %.3g deg/h is more than %.0fx the held-out fold spread "
               "of %.3g deg/h (jackknife over %zu folds): the sigma is conservative, or "

@@ -134,6 +134,14 @@ void LoadSmootherOptions(YamlMap& m, SmootherOptions* o) {
     o->covariance =
         s == "elimination" ? SmootherCovariance::kElimination : SmootherCovariance::kCeres;
 
+  s = o->constancy_check == SmootherConstancyCheck::kAuto ? "auto"
+      : o->constancy_check == SmootherConstancyCheck::kOn ? "on"
+                                                          : "off";
+  if (m.GetEnum("drift_constancy_check", {"auto", "on", "off"}, &s))
+    o->constancy_check = s == "on"    ? SmootherConstancyCheck::kOn
+                         : s == "off" ? SmootherConstancyCheck::kOff
+                                      : SmootherConstancyCheck::kAuto;
+
   YamlMap sv = m.Child("solver");
   sv.Get("max_num_iterations", &o->solver.max_num_iterations, Range::Closed(1, 1.0e5));
   sv.Get("function_tolerance", &o->solver.function_tolerance, Range::NonNegative(1.0));
@@ -239,6 +247,9 @@ YAML::Node SmootherOptionsYaml(const SmootherOptions& o) {
   n["step_tolerance_sigma"] = o.step_tolerance_sigma;
   n["max_attitude_step_deg"] = o.max_attitude_step_deg;
   n["covariance"] = o.covariance == SmootherCovariance::kElimination ? "elimination" : "ceres";
+  n["drift_constancy_check"] = o.constancy_check == SmootherConstancyCheck::kAuto ? "auto"
+                               : o.constancy_check == SmootherConstancyCheck::kOn ? "on"
+                                                                                  : "off";
   YAML::Node sv;
   sv["max_num_iterations"] = o.solver.max_num_iterations;
   sv["function_tolerance"] = o.solver.function_tolerance;

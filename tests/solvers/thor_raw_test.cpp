@@ -61,9 +61,9 @@ TEST(ThorRaw, StaticAfterLandingFindsItAndTheMotorRunningSegmentsAreFlagged) {
 // (motor off, with -4134 before the onboard EKF starts, the reference above) but -4219 to -4280
 // in the three ground segments before take-off (motor running). The factor graph fits one
 // constant drift to the whole flight, most of it airborne, and finds it near -4195 whatever the
-// declared noise (ARW 1.0-3.0: -4192 to -4198). So it must converge (issue 15) and land inside the
-// span of the values the gyro reads at rest on this flight; the -4140 +/- 50 of issue 13 is the
-// motor-off value, which the airborne data do not support (52 deg/h off: see that issue's note).
+// declared noise (ARW 1.0-3.0: -4192 to -4198). So it must converge (issue 15), land inside the
+// span of the values the gyro reads at rest on this flight, and say that the drift moves; the
+// -4140 +/- 50 of issue 13 is the motor-off value, 52 deg/h from the whole-flight one.
 TEST(ThorRaw, TheSmootherConvergesInsideTheSpanOfTheGroundSegments) {
   const io::FlightSetup s = io::LoadFlightSetup(test::SourcePath("configs/umn_thor_flight75.yaml"));
   const DriftEstimate e = solvers::SmootherEstimator(s.smoother).Run(s.flight);
@@ -79,8 +79,17 @@ TEST(ThorRaw, TheSmootherConvergesInsideTheSpanOfTheGroundSegments) {
   ASSERT_LT(lo, hi);
   EXPECT_GT(y, lo);
   EXPECT_LT(y, hi);
-  // Not a diverged or a prior-held number: 100x tighter than the 3000 deg/h prior.
-  EXPECT_LT(sy, 30.0);
+  // The halves of the flight say the same as the ground segments: the drift moves, by about 160
+  // deg/h from the first half to the second on the forward gyro. The check says so, and the
+  // sigma carries it, so that it covers the distance to the motor-off reference.
+  bool flagged = false;
+  for (const std::string& n : e.diagnostics.notes)
+    flagged |=
+        n.find("warning: axis y: the two halves of the flight disagree") != std::string::npos;
+  EXPECT_TRUE(flagged) << e.summary;
+  EXPECT_LT(std::abs(y - kForwardBiasDegH), 2.0 * sy);
+  // Not a diverged or a prior-held number: 30x tighter than the 3000 deg/h prior.
+  EXPECT_LT(sy, 100.0);
 }
 
 }  // namespace

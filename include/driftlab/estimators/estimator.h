@@ -91,6 +91,10 @@ class DriftEstimator {
   /// Estimate the gyro drifts of one flight. Throws InputError for configurations it cannot
   /// run; never prints.
   virtual DriftEstimate Run(const Flight& flight) = 0;
+  /// Whether Run also makes the checks that change only the reported sigma, never the drift
+  /// (the smoother's drift-constancy check): the held-out folds use the drift alone, and turn
+  /// them off. On by default.
+  virtual void SetSigmaChecks(bool /*on*/) {}
 };
 
 }  // namespace driftlab

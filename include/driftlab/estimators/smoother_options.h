@@ -34,6 +34,12 @@ enum class SmootherFormulation {
 /// Robust loss on the whitened GNSS velocity residual (scale in sigmas of that residual).
 enum class SmootherRobustLoss { kNone, kHuber, kCauchy };
 
+/// factor_graph: whether the flight's two halves are solved apart to check that the drift is
+/// constant (solvers/drift_constancy.h). auto: for drift priors of kConstancyCheckPriorDegH or
+/// more, the MEMS and industrial units whose drift moves with warm-up and temperature.
+enum class SmootherConstancyCheck { kAuto, kOn, kOff };
+constexpr double kConstancyCheckPriorDegH = 100.0;
+
 /// Ceres solver settings (YAML `smoother.solver:`). The factors are linear, so with a large
 /// initial trust region Levenberg-Marquardt takes Gauss-Newton steps and one step solves a
 /// problem without robust loss.
@@ -93,6 +99,15 @@ struct SmootherOptions {
 
   SmootherCovariance covariance = SmootherCovariance::kElimination;
   SmootherSolverOptions solver;
+  SmootherConstancyCheck constancy_check = SmootherConstancyCheck::kAuto;
+
+  /// The check runs: on, or auto with a drift prior of kConstancyCheckPriorDegH or more.
+  bool ConstancyCheckRuns() const {
+    return formulation == SmootherFormulation::kFactorGraph &&
+           (constancy_check == SmootherConstancyCheck::kOn ||
+            (constancy_check == SmootherConstancyCheck::kAuto &&
+             prior_drift_sigma_deg_per_h >= kConstancyCheckPriorDegH));
+  }
 
   /// The error model the smoother linearises with (noise densities in SI, constant drifts).
   ErrorModelOptions ErrorModel() const;

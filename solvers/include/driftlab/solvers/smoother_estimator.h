@@ -62,10 +62,12 @@ class SmootherEstimator : public DriftEstimator {
   explicit SmootherEstimator(const SmootherOptions& options) : options_(options) {}
   std::string name() const override { return "smoother"; }
   DriftEstimate Run(const Flight& flight) override;
+  void SetSigmaChecks(bool on) override { sigma_checks_ = on; }
   const SmootherOptions& options() const { return options_; }
 
  private:
   SmootherOptions options_;
+  bool sigma_checks_ = true;
 };
 
 }  // namespace driftlab::solvers
