@@ -52,10 +52,13 @@ struct Result {
   Vec3 error_deg_h, sigma_deg_h;
 };
 
-Result Smoother(const io::FlightSetup& s) {
+Result Smoother(const io::FlightSetup& s, double* flagged_axes = nullptr) {
   const solvers::SmootherRun r = solvers::RunSmoother(s.flight, s.smoother);
   EXPECT_TRUE(r.converged);
   EXPECT_LE(r.iterations, 5);
+  if (flagged_axes)
+    for (const auto& [key, value] : r.estimate.diagnostics.figures)
+      if (key == "constancy_inconsistent_axes") *flagged_axes += value;
   const double k = units::kRadPerSecToDegPerHour;
   return {(r.estimate.drift_b - *s.flight.truth_drift_b) * k, r.estimate.sigma_b * k};
 }
@@ -103,12 +106,13 @@ TEST(MemsFlightModel, GradeMemsGivesSigmasAtTheArwFloorAndEstimatesWithinTwoSigm
 TEST(MemsFlightModel, NeesOfTwentySeedsIsInsideTheBandForTheSmootherAndTheFilter) {
   const sim::Scenario sc = MemsTwentyMinutes();
   constexpr int kSeeds = 20;
-  double nees_smoother = 0.0, nees_kalman = 0.0;
+  double nees_smoother = 0.0, nees_kalman = 0.0, flagged_axes = 0.0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     test::TempDir dir("mems_nees_" + std::to_string(seed));
     const io::FlightSetup s = MemsFlight(sc, static_cast<std::uint64_t>(seed), dir, true);
-    const Result m = Smoother(s);
+    ASSERT_TRUE(s.smoother.ConstancyCheckRuns());  // the mems grade's prior: auto runs it
+    const Result m = Smoother(s, &flagged_axes);
     nees_smoother += m.error_deg_h.cwiseQuotient(m.sigma_deg_h).squaredNorm();
     const Result k = Kalman(s);
     nees_kalman += k.error_deg_h.cwiseQuotient(k.sigma_deg_h).squaredNorm();
@@ -116,6 +120,10 @@ TEST(MemsFlightModel, NeesOfTwentySeedsIsInsideTheBandForTheSmootherAndTheFilter
   // The sum of 20 NEES of 3 drifts ~ chi2(60): 2.5 % and 97.5 % points 40.48 and 83.30.
   std::printf("MEMS 20 seeds: average NEES smoother %.2f, kalman %.2f (band [%.2f, %.2f])\n",
               nees_smoother / kSeeds, nees_kalman / kSeeds, 40.48 / kSeeds, 83.30 / kSeeds);
+  // The drift is constant: the check's chi-square at 1 % flags about 0.6 of the 60 axes
+  // (binomial; more than 3 has a probability of 0.3 %).
+  std::printf("drift-constancy check: %.0f of %d axes flagged\n", flagged_axes, 3 * kSeeds);
+  EXPECT_LE(flagged_axes, 3.0);
   EXPECT_GT(nees_smoother, 40.48);
   EXPECT_LT(nees_smoother, 83.30);
   EXPECT_GT(nees_kalman, 40.48);
