@@ -103,13 +103,13 @@ void CheckDriftConstancy(const Flight& flight, const SmootherOptions& o, Smoothe
       return;
     }
 
-  fig("constancy_checked", 1.0);
-  int inconsistent = 0;
+  int inconsistent = 0, compared = 0;
   for (int i = 0; i < 3; ++i) {
     const double d1 = h[0].drift_b(i), d2 = h[1].drift_b(i);
     const double v1 = h[0].sigma_b(i) * h[0].sigma_b(i), v2 = h[1].sigma_b(i) * h[1].sigma_b(i);
     const double s = est.sigma_b(i);
     if (!std::isfinite(d1 + d2 + v1 + v2 + s) || !(v1 > 0.0 && v2 > 0.0)) continue;
+    ++compared;
     const double chi2 = (d1 - d2) * (d1 - d2) / (v1 + v2);
     fig(std::string("constancy_chi2_") + "xyz"[i], chi2);
     if (chi2 <= kChi2OneDofAt1Percent) continue;
@@ -140,9 +140,13 @@ void CheckDriftConstancy(const Flight& flight, const SmootherOptions& o, Smoothe
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   fig("constancy_check_s", wall);
   est.wall_s += wall;
-  if (inconsistent == 0)
+  fig("constancy_checked", compared > 0 ? 1.0 : 0.0);
+  if (compared == 0) {
+    say("drift-constancy check: no axis is determined in both halves: not checked");
+  } else if (inconsistent == 0) {
     say(Format("drift-constancy check: the two halves (split at %.0f s) agree within their sigmas",
                split_s));
+  }
 }
 
 }  // namespace driftlab::solvers
