@@ -9,13 +9,13 @@
 #include "driftlab/core/flight_span.h"
 #include "driftlab/core/format.h"
 #include "driftlab/core/units.h"
+#include "driftlab/estimators/random_effects.h"
 #include "driftlab/solvers/factor_graph_smoother.h"
 
 namespace driftlab::solvers {
 
 namespace {
 
-constexpr double kChi2OneDofAt1Percent = 6.635;
 /// The shortest half worth solving: fewer GNSS epochs or seconds than this determine little.
 constexpr size_t kMinHalfEpochs = 30;
 constexpr double kMinHalfS = 60.0;
@@ -110,15 +110,12 @@ void CheckDriftConstancy(const Flight& flight, const SmootherOptions& o, Smoothe
     const double s = est.sigma_b(i);
     if (!std::isfinite(d1 + d2 + v1 + v2 + s) || !(v1 > 0.0 && v2 > 0.0)) continue;
     ++compared;
-    const double chi2 = (d1 - d2) * (d1 - d2) / (v1 + v2);
+    const RandomEffects r = CombineRandomEffects({d1, d2}, {h[0].sigma_b(i), h[1].sigma_b(i)});
+    const double chi2 = r.chi2, tau2 = r.tau2;
     fig(std::string("constancy_chi2_") + "xyz"[i], chi2);
-    if (chi2 <= kChi2OneDofAt1Percent) continue;
+    if (!r.inconsistent) continue;
     ++inconsistent;
-    // DerSimonian-Laird with two halves: tau^2 from the excess of the chi-square.
-    const double w1 = 1.0 / v1, w2 = 1.0 / v2, sw = w1 + w2;
-    const double tau2 = std::max(0.0, (chi2 - 1.0) / (sw - (w1 * w1 + w2 * w2) / sw));
-    const double re = std::sqrt(1.0 / (1.0 / (v1 + tau2) + 1.0 / (v2 + tau2)));
-    const double sigma = std::max(s, re);
+    const double sigma = std::max(s, r.sigma);
     const double scale = sigma / s;
     est.sigma_b(i) = sigma;
     for (DriftHistorySample& hs : est.history)

@@ -8,18 +8,13 @@
 #include "driftlab/core/earth.h"
 #include "driftlab/core/format.h"
 #include "driftlab/core/units.h"
+#include "driftlab/estimators/random_effects.h"
 #include "driftlab/ins/stationary_detector.h"
 
 namespace driftlab {
 namespace {
 
 constexpr double kBlockS = 1.0;
-/// Chi-square with 1, 2, 3... degrees of freedom at 1 % (the segments disagree).
-double Chi2At1Percent(int dof) {
-  static const double t[] = {6.63, 9.21, 11.34, 13.28, 15.09, 16.81, 18.48, 20.09};
-  return dof <= 8 ? t[dof - 1] : dof + 2.33 * std::sqrt(2.0 * dof);
-}
-
 Vec3 DegH(const Vec3& v) { return v * units::kRadPerSecToDegPerHour; }
 
 }  // namespace
@@ -158,29 +153,20 @@ DriftEstimate StaticEstimator::Run(const Flight& flight) {
   int inconsistent = 0;
   if (est.size() >= 2) {
     // Segments that disagree beyond their sigmas: the drift differs between them by more than
-    // the noise (warm-up, turn-on, vibration). A random-effects combination (DerSimonian-Laird):
-    // the between-segment variance tau^2 from the chi-square joins each segment's variance, so
-    // the combined sigma carries the scatter of the segments.
-    const int dof = static_cast<int>(est.size()) - 1;
+    // the noise (warm-up, turn-on, vibration); the random-effects sigma carries the scatter.
     for (int i = 0; i < 3; ++i) {
-      double chi2 = 0.0, sw = 0.0, sw2 = 0.0;
+      std::vector<double> value, sigma;
       for (const StaticSegmentEstimate& s : est) {
-        const double w = 1.0 / (s.sigma_b(i) * s.sigma_b(i));
-        chi2 += w * std::pow(s.drift_b(i) - e.drift_b(i), 2);
-        sw += w;
-        sw2 += w * w;
+        value.push_back(s.drift_b(i));
+        sigma.push_back(s.sigma_b(i));
       }
+      const RandomEffects r = CombineRandomEffects(value, sigma);
+      const double chi2 = r.chi2, tau2 = r.tau2;
+      const int dof = r.dof;
       dg.figures.push_back({std::string("chi2_") + "xyz"[i], chi2});
-      if (chi2 <= Chi2At1Percent(dof)) continue;
-      const double tau2 = std::max(0.0, (chi2 - dof) / (sw - sw2 / sw));
-      double wr = 0.0, wrx = 0.0;
-      for (const StaticSegmentEstimate& s : est) {
-        const double w = 1.0 / (s.sigma_b(i) * s.sigma_b(i) + tau2);
-        wr += w;
-        wrx += w * s.drift_b(i);
-      }
-      e.drift_b(i) = wrx / wr;
-      e.sigma_b(i) = std::sqrt(1.0 / wr);
+      if (!r.inconsistent) continue;
+      e.drift_b(i) = r.mean;
+      e.sigma_b(i) = r.sigma;
       ++inconsistent;
       const StaticSegmentEstimate &a = est.front(), &b = est.back();
       dg.notes.push_back(Format(
