@@ -150,6 +150,9 @@ ComparisonResult RunComparison(const Flight& flight,
   const HeldOutRow* raw = v.Row("raw");
   for (MethodComparison& m : out.methods) {
     m.verdict = JudgeEstimate(m.estimate, flight, v.Row(m.estimate.method), raw);
+    // A sigma the held-out folds contradict is not reported: their spread is.
+    for (int i = 0; i < 3; ++i)
+      if (std::isfinite(m.verdict.sigma_b(i))) m.estimate.sigma_b(i) = m.verdict.sigma_b(i);
     if (m.verdict.level == VerdictLevel::kFailed) {
       m.estimate.drift_b = m.estimate.sigma_b = Vec3::Constant(kNaN);
       if (m.error_b) m.error_b = Vec3::Constant(kNaN);

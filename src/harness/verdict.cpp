@@ -146,12 +146,14 @@ Verdict JudgeEstimate(const DriftEstimate& e, const Flight& flight, const HeldOu
         const double s = e.sigma_b(i), j = heldout->jackknife_sigma_b(i);
         if (!std::isfinite(s) || !std::isfinite(j) || !(s > 0.0)) continue;
         const double k = units::kRadPerSecToDegPerHour;
-        if (j > kVerdictSigmaSpreadRatio * s)
+        if (j > kVerdictSigmaSpreadRatio * s) {
+          v.sigma_b(i) = j;
           doubt(
               Format("axis %c: sigma %.3g deg/h, but the held-out folds spread by %.3g deg/h "
-                     "(jackknife): the data contradict the sigma",
+                     "(jackknife): the data contradict the sigma, and the spread is reported "
+                     "as its sigma",
                      "xyz"[i], s * k, j * k));
-        else if (j < s / kVerdictSigmaSpreadRatio && !SaysDriftMoves(e, i))
+        } else if (j < s / kVerdictSigmaSpreadRatio && !SaysDriftMoves(e, i))
           doubt(Format(
               "axis %c: sigma %.3g deg/h is more than %.0fx the held-out fold spread "
               "of %.3g deg/h (jackknife over %zu folds): the sigma is conservative, or "

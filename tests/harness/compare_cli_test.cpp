@@ -133,6 +133,15 @@ TEST(CompareCli, RealFlightsCompleteWithEveryFileAndFiniteNumbers) {
       if (verdict == "failed") {
         for (const auto& d : m["drift_deg_per_h"]) EXPECT_TRUE(d.is_null()) << name;
       }
+      // No reported sigma is one the held-out folds contradict (more than 2x smaller than
+      // their spread): where they do, the spread is reported.
+      if (rows.contains(name) && name != "static")
+        for (int i = 0; i < 3; ++i) {
+          const Json& sig = m["sigma_deg_per_h"][i];
+          const Json& jk = rows[name]["jackknife_sigma_deg_per_h"][i];
+          if (sig.is_null() || jk.is_null()) continue;
+          EXPECT_GE(sig.get<double>() * (1.0 + 1e-9), jk.get<double>() / 2.0) << name << " " << i;
+        }
       if (verdict != "ok" || !rows.contains(name)) continue;
       for (int i = 0; i < 3; ++i) {
         const Json& sig = m["sigma_deg_per_h"][i];

@@ -100,6 +100,9 @@ TEST(Verdict, TheHeldOutFoldSpreadJudgesTheSigma) {
   Verdict v = JudgeEstimate(Healthy(), Flight{}, &row, &raw);
   EXPECT_EQ(v.level, VerdictLevel::kDoubtful);
   EXPECT_TRUE(HasReason(v, "axis x: sigma 0.1 deg/h, but the held-out folds spread by 0.35"));
+  // The spread is the sigma the data support: the comparison reports it instead.
+  EXPECT_DOUBLE_EQ(v.sigma_b.x(), 0.35 * kDegH);
+  EXPECT_TRUE(std::isnan(v.sigma_b.y()) && std::isnan(v.sigma_b.z()));
 
   row.jackknife_sigma_b.x() = 0.04 * kDegH;  // the sigma is 2.5x the spread: conservative
   EXPECT_TRUE(HasReason(JudgeEstimate(Healthy(), Flight{}, &row, &raw), "conservative"));

@@ -22,6 +22,10 @@ enum class VerdictLevel { kOk, kDoubtful, kFailed };
 struct Verdict {
   VerdictLevel level = VerdictLevel::kOk;
   std::vector<std::string> reasons;  ///< empty for ok
+  /// Per axis, the sigma the data support where they contradict the method's own (the held-out
+  /// folds spread by more than kVerdictSigmaSpreadRatio times it): the fold spread, which the
+  /// comparison reports instead. NaN where the method's sigma stands.
+  Vec3 sigma_b = Vec3::Constant(kNaN);
 };
 
 /// "ok", "doubtful", "failed".
